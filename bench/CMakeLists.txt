@@ -29,3 +29,17 @@ add_executable(bench_tire_inflation bench_tire_inflation.cpp)
 target_link_libraries(bench_tire_inflation PRIVATE tpn::structure tpn::core fmt::fmt TBB::tbb
                                                    tpn_build_flags)
 target_compile_definitions(bench_tire_inflation PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Explicit central-difference rolling steps of the standard tire (issue 4 budget: one revolution
+# at 70 km/h with output every 2·10⁻⁵ s ≤ 3 min), against one internal-force evaluation.
+add_executable(bench_explicit bench_explicit.cpp)
+target_link_libraries(bench_explicit PRIVATE tpn::structure tpn::core fmt::fmt TBB::tbb
+                                             tpn_build_flags)
+target_compile_definitions(bench_explicit PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Static footprint of the standard tire at one load (issue 4 budget: ≤ 10 s), with the inflation
+# alone as the baseline in the same process.
+add_executable(bench_footprint bench_footprint.cpp)
+target_link_libraries(bench_footprint PRIVATE tpn::contact tpn::structure tpn::core fmt::fmt
+                                              TBB::tbb tpn_build_flags)
+target_compile_definitions(bench_footprint PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

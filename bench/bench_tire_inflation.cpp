@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   const CorotationalModel cr = MakeCorotationalModel(s.model, s.options.assembly);
   const double consistent_s = MedianSeconds(
       repeats, [&] { (void)CorotationalInternalForces(cr, inflated.state, Tangent::kConsistent); });
+  const double force_s = MedianSeconds(
+      repeats, [&] { (void)CorotationalInternalForces(cr, inflated.state, Tangent::kNone); });
   const TireOperators operators = InflatedOperators(s);
   ModalOptions modal;
   modal.modes = 30;
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
              newton_s, newton_s / linear_s, inflated.report.BriefReport());
   fmt::print("  consistent tangent      {:7.3f} s   (the modal stiffness at the inflated state)\n",
              consistent_s);
+  fmt::print("  internal force alone     {:7.3f} s   (one explicit time step's element work)\n",
+             force_s);
   fmt::print("  30 lowest modes         {:7.3f} s   (budget 5 s; factor + Lanczos + classify)\n",
              modes_s);
   return 0;

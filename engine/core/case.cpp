@@ -126,6 +126,10 @@ std::vector<KeyBinding<MeshSpec>> MeshKeys() {
                          "Override of the preset's meridional nodes."),
       OptionalIntegerKey("fluid_cells", &M::fluid_cells, 1000, 1e9,
                          "Override of the preset's air cell target."),
+      RealKey("patch_grading", &M::patch_grading, "", 1.0, 0.0, 0.9,
+              "Circumferential grading c: stations at φ = 2πu − c·sin 2πu, spacing at the patch "
+              "(1 − c)/(1 + c) of the top's. 0 = uniform (needed by modes and rolling); e.g. 0.6 "
+              "for static footprints: 80 divisions as fine at the patch as 320 uniform."),
   };
 }
 

@@ -78,6 +78,10 @@ struct MeshSpec {
   std::optional<int> circumferential_divisions;  // override of the preset
   std::optional<int> meridional_nodes;
   std::optional<std::int64_t> fluid_cells;  // target cell count of the air mesh
+  // Circumferential grading c ∈ [0, 0.9): stations at φ = 2πu − c·sin 2πu (u = j/N), so the
+  // spacing at the patch (φ = 0) is (1 − c)/(1 + c) of that at the top. 0 = uniform. For static
+  // footprints (cheap fine patches for calibration); modal and rolling analyses need 0.
+  double patch_grading = 0.0;
 
   // False with "section.key = value: problem; accepted: …" in *why if a value is out of range
   // or a rule between keys is broken (the same checks as reading a case file).

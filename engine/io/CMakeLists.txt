@@ -8,6 +8,7 @@ tpn_add_module(NAME io
     atomic_file.cpp
     csv_writer.cpp
     svg_plot.cpp
+    svg_map.cpp
     vtk.cpp
     xml.cpp
   DEPS tpn::core

@@ -2,6 +2,7 @@
 // readable, the margins grow with the longest label and legend entry. Text widths are estimated
 // (0.55 em per character), which is close enough for sans-serif digits and short names.
 #include "io/svg_plot.hpp"
+#include "io/svg_common.hpp"
 #include "io/xml.hpp"
 
 #include <fmt/format.h>
@@ -19,17 +20,10 @@ constexpr std::array<std::string_view, 10> kPalette = {"#4e79a7", "#f28e2b", "#e
                                                        "#59a14f", "#edc948", "#b07aa1", "#ff9da7",
                                                        "#9c755f", "#bab0ac"};
 constexpr double kTickStep_dB = 10.0;
-constexpr double kCharWidth = 0.55;  // em per character, for layout estimates
-
-std::vector<std::string_view> SplitLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  while (!text.empty()) {
-    const size_t eol = text.find('\n');
-    lines.push_back(text.substr(0, eol));
-    text.remove_prefix(eol == std::string_view::npos ? text.size() : eol + 1);
-  }
-  return lines;
-}
+using svg_internal::kCharWidth;
+using svg_internal::Out;
+using svg_internal::SplitLines;
+using svg_internal::SvgHeader;
 
 struct Layout {
   double width = 0, height = 0;
@@ -77,8 +71,6 @@ Layout MakeLayout(const BandChart& chart) {
   l.height = std::ceil(l.Bottom() + label_drop + 28.0 + footnote_height + 12.0);
   return l;
 }
-
-using Out = std::back_insert_iterator<std::string>;
 
 void AppendAxes(const BandChart& chart, const Layout& l, Out out) {
   fmt::format_to(out, "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n");
@@ -346,17 +338,6 @@ void AppendLineLegendAndText(const LineChart& chart, const LineLayout& l, Out ou
     fmt::format_to(out, "<text x=\"12\" y=\"{:.1f}\" font-size=\"11\" fill=\"#666\">{}</text>\n",
                    x_label_y + 22.0 + 16.0 * static_cast<double>(i), XmlEscape(notes[i]));
   }
-}
-
-std::string SvgHeader(double width, double height, const std::string& title) {
-  return fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
-      "viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"Helvetica, Arial, sans-serif\">\n"
-      "<title>{2}</title>\n"
-      "<rect class=\"background\" x=\"0\" y=\"0\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
-      "fill=\"#ffffff\"/>\n",
-      width, height, XmlEscape(title));
 }
 
 }  // namespace

@@ -228,6 +228,11 @@ TireOperators UninflatedOperators(const TireStructure& structure, const Progress
 
 ModalAnalysis ModesOf(const TireStructure& structure, const TireOperators& operators,
                       const ModalOptions& options, const ProgressFn& progress) {
+  if (structure.mesh.patch_grading != 0.0) {
+    throw core::InputError(core::ValueError("mesh.patch_grading", structure.mesh.patch_grading,
+                                            "modes are classified on equal circumferential steps",
+                                            "0 for a modal analysis"));
+  }
   std::string why;
   if (!options.IsValid(&why)) {
     core::InputErrorInfo info;

@@ -162,8 +162,8 @@ struct ModalAnalysis {
 };
 
 // The lowest options.modes modes of the operators, shapes on all DOFs, each classified on
-// structure.mesh. Throws core::InputError for invalid options, core::NumericalError if the
-// Lanczos fails.
+// structure.mesh. Throws core::InputError for invalid options or a graded mesh
+// (mesh.patch_grading ≠ 0), core::NumericalError if the Lanczos fails.
 ModalAnalysis ModesOf(const TireStructure& structure, const TireOperators& operators,
                       const ModalOptions& options, const ProgressFn& progress = {});
 

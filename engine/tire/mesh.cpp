@@ -38,19 +38,23 @@ MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& g
   return size;
 }
 
-ShellMesh RevolveProfile(const Profile& profile, int circumferential_divisions) {
+ShellMesh RevolveProfile(const Profile& profile, int circumferential_divisions,
+                         double patch_grading) {
   assert(circumferential_divisions >= 3);
+  assert(patch_grading >= 0.0 && patch_grading < 1.0);
   const int N = circumferential_divisions;
   const int n = static_cast<int>(profile.nodes.size());
   ShellMesh mesh;
   mesh.circumferential_divisions = N;
   mesh.meridional_nodes = n;
+  mesh.patch_grading = patch_grading;
   mesh.nodes_m.reserve(static_cast<std::size_t>(N) * n);
   mesh.node_normals.reserve(mesh.nodes_m.capacity());
   mesh.node_thickness_m.reserve(mesh.nodes_m.capacity());
 
   for (int j = 0; j < N; ++j) {
-    const double phi = 2.0 * std::numbers::pi * j / N;
+    const double u = 2.0 * std::numbers::pi * j / N;
+    const double phi = u - patch_grading * std::sin(u);  // dφ/du = 1 − c cos u > 0
     const double s = std::sin(phi), c = std::cos(phi);
     for (int i = 0; i < n; ++i) {
       const ProfileNode& p = profile.nodes[i];
@@ -88,7 +92,7 @@ ShellMesh BuildShellMesh(const core::MeshSpec& spec, const core::TireGeometrySpe
     throw core::InputError(std::move(info));
   }
   return RevolveProfile(BuildProfile(geometry, width_m, size.meridional_nodes, options),
-                        size.circumferential_divisions);
+                        size.circumferential_divisions, spec.patch_grading);
 }
 
 double MeshArea(const ShellMesh& mesh) {

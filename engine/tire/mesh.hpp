@@ -42,6 +42,7 @@ struct ShellMesh {
   std::vector<int> rim_nodes;
   int circumferential_divisions = 0;
   int meridional_nodes = 0;
+  double patch_grading = 0.0;  // 0: equal angular steps (RevolveProfile)
 
   [[nodiscard]] int NodeId(int station, int meridional) const {
     return station * meridional_nodes + meridional;
@@ -63,8 +64,10 @@ struct MeshSize {
 MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& geometry,
                      double width_m);
 
-// Revolves `profile` through N = circumferential_divisions equal steps (N ≥ 3).
-ShellMesh RevolveProfile(const Profile& profile, int circumferential_divisions);
+// Revolves `profile` through N = circumferential_divisions steps (N ≥ 3): equal ones, or graded
+// towards the patch (φ_j = 2πu − c·sin 2πu, u = j/N, c = patch_grading ∈ [0, 1); core::MeshSpec).
+ShellMesh RevolveProfile(const Profile& profile, int circumferential_divisions,
+                         double patch_grading = 0.0);
 
 // MeshSizeFor, BuildProfile and RevolveProfile in one call.
 ShellMesh BuildShellMesh(const core::MeshSpec& mesh, const core::TireGeometrySpec& geometry,

@@ -11,3 +11,10 @@ tpn_add_gtest(NAME validation_tire_modes
     tire_modes_test.cpp
   DEPS tpn::structure tpn::tire tpn::core
   LABELS validation)
+
+# Static footprints vs Table 3.4 and the §5.3 case (standard mesh graded to the patch, ~25 s).
+tpn_add_gtest(NAME validation_footprint
+  SOURCES
+    footprint_test.cpp
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
+  LABELS validation)

@@ -14,5 +14,6 @@ Runner AddSpectrumCommand(CLI::App& app);
 Runner AddMeshCommand(CLI::App& app);
 Runner AddModesCommand(CLI::App& app);
 Runner AddFrfCommand(CLI::App& app);
+Runner AddFootprintCommand(CLI::App& app);
 
 }  // namespace tpn::cli

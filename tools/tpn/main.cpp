@@ -19,8 +19,8 @@ int RunTpn(int argc, char** argv) {
       "Predicts what a CPX trailer microphone (ISO 11819-2) hears next to a rolling tire.\n"
       "Available now: `check` (validate a case file), `spectrum` (A-weighted one-third-octave\n"
       "spectrum and overall dB(A) of a pressure record), `mesh` (the tire's shell mesh),\n"
-      "`modes` (natural modes of the inflated tire on its rim) and `frf` (its point\n"
-      "mobility at the crown)."};
+      "`modes` (natural modes of the inflated tire on its rim), `frf` (its point\n"
+      "mobility at the crown) and `footprint` (static contact patches under load)."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
@@ -33,6 +33,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddMeshCommand);
   add(tpn::cli::AddModesCommand);
   add(tpn::cli::AddFrfCommand);
+  add(tpn::cli::AddFootprintCommand);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@ tpn_add_gtest(NAME unit_io
     atomic_file_test.cpp
     csv_writer_test.cpp
     svg_plot_test.cpp
+    svg_map_test.cpp
     vtk_test.cpp
   DEPS tpn::io tpn::core fmt::fmt PkgConfig::SNDFILE
   LABELS unit)

@@ -52,6 +52,16 @@ TEST(TireStructure, CountsFollowTheQuickMesh) {
   EXPECT_TRUE(s.model.IsValid(&why)) << why;
 }
 
+TEST(TireStructure, ModalAnalysisRefusesAGradedMesh) {
+  core::Case c = QuickCase();
+  c.mesh.patch_grading = 0.5;
+  const TireStructure s = BuildTireStructure(c);
+  ModalOptions options;
+  options.modes = 4;
+  // Mode classification assumes equal circumferential steps (tire/mode_classification.hpp).
+  EXPECT_THROW((void)UninflatedModes(s, options), core::InputError);
+}
+
 TEST(TireStructure, BeadsTiedToAHeldHubEqualBeadsClamped) {
   // The rim as a 6-DOF hub with the beads tied to it and the hub held gives the same stiffness on
   // the free DOFs as the beads clamped (rim_constraints), to round-off.

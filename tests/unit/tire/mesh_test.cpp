@@ -188,5 +188,37 @@ TEST(OuterSurface, TrianglesFaceOutAndOffsetToTheTireFilesOuterDimensions) {
   EXPECT_NEAR(BuildOuterSurface(m, mid).total_area_m2, MeshArea(m), 1e-12);
 }
 
+TEST(ShellMesh, PatchGradingConcentratesStationsAtTheBottomAndKeepsQuadsPlanar) {
+  const MeshSize size = MeshSizeFor(Preset(core::MeshPreset::kStandard), Piarc(), 0.180);
+  const Profile profile = BuildProfile(Piarc(), 0.180, size.meridional_nodes);
+  const double c = 0.6;
+  const ShellMesh graded = RevolveProfile(profile, 80, c);
+  const ShellMesh uniform = RevolveProfile(profile, 80);
+  EXPECT_EQ(graded.nodes_m.size(), uniform.nodes_m.size());
+  EXPECT_EQ(graded.patch_grading, c);
+  const int crown = size.meridional_nodes / 2;
+  auto angle = [&](const ShellMesh& m, int j) {
+    const Eigen::Vector3d& x = m.nodes_m[m.NodeId(j, crown)];
+    return std::atan2(x.x(), -x.z());
+  };
+  // Reference: φ = u − c sin u (mesh.hpp), so dφ/du = 1 − c at the bottom and 1 + c at the top:
+  // spacing ratio (1 − c)/(1 + c) = 0.25, i.e. 320 uniform divisions' spacing at the patch.
+  const double du = 2 * std::numbers::pi / 80;
+  auto phi = [&](int j) { return j * du - c * std::sin(j * du); };
+  EXPECT_NEAR(angle(graded, 1) - angle(graded, 0), phi(1) - phi(0), 1e-12);
+  EXPECT_NEAR(angle(graded, 39) - angle(graded, 38), phi(39) - phi(38), 1e-12);
+  EXPECT_NEAR((phi(1) - phi(0)) / du, 1 - c, 2e-3);    // ≈ (1 − c) at the patch
+  EXPECT_NEAR((phi(39) - phi(38)) / du, 1 + c, 5e-3);  // ≈ (1 + c) at the top
+  EXPECT_NEAR(angle(uniform, 1), du, 1e-12);
+  // Each quad still lies between two meridian planes: planar (distance of its 4th corner from
+  // the plane of the other three at round-off).
+  for (const auto& q : graded.quads) {
+    const Eigen::Vector3d& a = graded.nodes_m[q[0]];
+    const Eigen::Vector3d n =
+        (graded.nodes_m[q[1]] - a).cross(graded.nodes_m[q[3]] - a).normalized();
+    EXPECT_NEAR(n.dot(graded.nodes_m[q[2]] - a), 0.0, 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace tpn::tire

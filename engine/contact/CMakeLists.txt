@@ -1,0 +1,10 @@
+# tpn::contact — node-to-surface contact of the tire's outer surface with the rigid pavement:
+# penalty-regularised normal law, regularised Coulomb friction with stick/slip history, contact
+# resultants and stress fields, the patch outline, the static footprint under load control.
+tpn_add_module(NAME contact
+  SOURCES
+    contact.cpp
+    patch.cpp
+    footprint.cpp
+  DEPS tpn::structure tpn::pavement tpn::tire tpn::core Eigen3::Eigen TBB::tbb
+  PRIVATE_DEPS fmt::fmt)

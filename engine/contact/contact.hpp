@@ -1,0 +1,152 @@
+// Node-to-surface contact of the tire's outer surface with the rigid pavement (issue 4, thesis
+// §3.4.3 Eq 3.28–3.31 and §5.2 Eq 5.1–5.4).
+//
+// Contact points. Each tire node i (beads excepted) carries a point of the OUTER surface,
+//   x_c = x_i + o_i d_i,   d_i = R_i n_i,
+// with o_i half the shell thickness, n_i the rest outward normal and R_i the node's rotation
+// (corotational.hpp): the tread's face, not its mid-surface, touches the road (15 mm tread). A
+// force F at x_c acts on the node as F and the moment o_i d_i × F (virtual work of δx_c = δu −
+// o_i [d_i]× δθ).
+//
+// Gap (Eq 5.3–5.4). In the pavement frame (pavement/motion.hpp) the point is p = (x, y, z); with h
+// the surface height and n its upward normal there, g = (z − h(x, y)) n_z: the distance to the
+// surface along its normal to first order in the slope (exact on a plane, where x_t is the foot
+// of the perpendicular). g > 0 open, g < 0 penetration.
+//
+// Normal law. The thesis's constraint function (Eq 5.1, ADINA) enforces g ≥ 0, λ ≥ 0, gλ = 0 with
+// a Lagrange multiplier per node. tpn uses the equivalent penalty regularisation
+//   λ = ε_N · max(−g, 0)        (pressure, Pa)
+// which needs no extra unknowns in the explicit rolling run and keeps the static system symmetric.
+// ε_N is not a free number: ContactOptions::penetration_ratio fixes the penetration at a pressure
+// equal to the reference (the inflation pressure, about what a membrane tire's patch carries) as a
+// fraction of the node spacing h = √(mean tributary area of the tread nodes):
+//   ε_N = p_ref / (penetration_ratio · h).
+// At 1 % (default) the standard mesh penetrates 0.15 mm at 190 kPa, two orders below the ~20 mm
+// deflection; halving the ratio moves the footprint by less than its mesh error
+// (tests/validation/footprint_test.cpp). It is stiff enough for the static solve and, being a
+// spring of ε_N·A per node, far softer than the explicit step's bound (ω = √(ε_N A/m) ≈ 10⁴ rad/s
+// against 2/Δt = 10⁵ rad/s).
+//
+// Friction (Eq 3.29, 5.2). Regularised Coulomb friction as an elastic-stick return map (Wriggers,
+// "Computational Contact Mechanics", 2006, §5.2 and §10.3): each node in contact remembers its
+// stick point a on the pavement (pavement frame, so it moves with the road); the trial traction
+//   t_tr = −ε_T ξ,   ξ = P_T (p − a)  (the tangential offset from the stick point)
+// sticks if |t_tr| ≤ μλ, otherwise slides: t = μλ t_tr/|t_tr| and a is moved along ξ so that
+// |ξ| = μλ/ε_T. ε_T = tangential_ratio · ε_N (same spring scale: a stuck node lags 0.15 mm at
+// the reference traction). This is Eq 5.2's regularisation: |τ| = |t|/(μλ) < 1 sticks with a
+// small elastic slip, |τ| = 1 slides. A node entering contact sticks at the point of the road
+// below where it was at the last accepted state (it comes down onto the road; in the explicit run
+// that is one step earlier, in a static load increment the increment's start — and the stick
+// spring then is the same in the force and in the tangent, which keeps Newton quadratic). The
+// history (stick point, accumulated slip) is that of the last accepted state; EvaluateContact
+// returns the trial history, the caller accepts it when the step converges.
+//
+// Tangent (for Newton): per node the 6×6 Gᵀ K G with G = [I, −o[d]×] and K = ε_N A n nᵀ + K_T,
+// K_T = ε_T A P_T (stick) or μλA/|ξ_tr| (P_T − ξ̂ξ̂ᵀ) (slip); the non-symmetric coupling of the
+// slip force to λ and the change of the director are left out (Newton then converges linearly).
+//
+// Stresses: λ and t per node are forces per tributary area A (a quarter of each adjacent rest
+// mid-surface quad), so Σ λ A = the normal resultant exactly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "pavement/motion.hpp"
+#include "pavement/surface.hpp"
+#include "structure/corotational.hpp"
+#include "structure/shell_model.hpp"
+#include "tire/mesh.hpp"
+
+namespace tpn::contact {
+
+struct ContactOptions {
+  // Penetration at the reference pressure as a fraction of the node spacing h (file comment).
+  // (0, 0.1]. 1 % keeps the patch's geometry error from the penalty below 1 % of its size.
+  double penetration_ratio = 0.01;
+  // ε_T / ε_N. (0, 10]. 1: the stick spring is as stiff as the normal one.
+  double tangential_ratio = 1.0;
+  // Dynamic Coulomb coefficient μ (case: operating.friction). [0, 3]; 0 is frictionless.
+  double friction = 0.7;
+
+  // False with "field = value: rule" in *why (if non-null).
+  bool IsValid(std::string* why) const;
+};
+
+// The tire nodes that may touch and what the contact law needs of each.
+struct ContactSurface {
+  std::vector<int> nodes;                  // tire node ids (every node but the beads)
+  std::vector<double> offset_m;            // o_i: half the shell thickness
+  std::vector<Eigen::Vector3d> normal;     // n_i: rest outward unit normal
+  std::vector<double> area_m2;             // A_i: tributary rest mid-surface area
+  double node_spacing_m = 0.0;             // h (file comment)
+  double reference_pressure_Pa = 0.0;      // p_ref
+  double normal_stiffness_Pa_m = 0.0;      // ε_N
+  double tangential_stiffness_Pa_m = 0.0;  // ε_T
+  double friction = 0.0;                   // μ
+  int mesh_nodes = 0;                      // node count of the tire mesh (the model may have more)
+};
+
+// The contact surface of a tire mesh (tire/mesh.hpp) with p_ref = reference_pressure_Pa (the
+// inflation pressure). Throws core::InputError for invalid options or p_ref ≤ 0.
+ContactSurface BuildContactSurface(const tire::ShellMesh& mesh, double reference_pressure_Pa,
+                                   const ContactOptions& options);
+
+enum class NodeState : std::uint8_t { kOpen, kStick, kSlip };
+
+// What the friction law remembers of a node between accepted states.
+struct NodeHistory {
+  bool touching = false;  // in contact at the last accepted state
+  bool placed = false;    // anchor_m is set (false in an empty history)
+  // Stick point a (pavement frame); for an open node, its outer point at the last accepted state.
+  Eigen::Vector3d anchor_m = Eigen::Vector3d::Zero();
+  double slip_m = 0.0;  // accumulated slip path
+};
+using ContactHistory = std::vector<NodeHistory>;  // one per ContactSurface node
+
+// One contact node now.
+struct NodeContact {
+  NodeState state = NodeState::kOpen;
+  double gap_m = 0.0;                                     // g of its outer point (< 0 penetrating)
+  double pressure_Pa = 0.0;                               // λ
+  Eigen::Vector3d traction_Pa = Eigen::Vector3d::Zero();  // t on the tire, pavement frame
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();      // outer point p, pavement frame
+  double slip_m = 0.0;                                    // accumulated slip path
+};
+
+// Forces of the pavement on the tire, axle frame; moment_z about the vertical through the axle
+// centre (the aligning moment Mz).
+struct ContactResultants {
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  double moment_z_Nm = 0.0;
+  double area_in_contact_m2 = 0.0;  // Σ A_i over the nodes in contact (node count, not the patch)
+  int nodes_in_contact = 0;
+  int nodes_slipping = 0;
+};
+
+struct ContactEvaluation {
+  std::vector<NodeContact> nodes;  // one per ContactSurface node
+  ContactHistory history;          // the trial history (accept it with the state)
+  Eigen::VectorXd force;           // 6 per model node: forces and moments on the tire, axle frame
+  ContactResultants resultants;
+  // With_tangent only: −∂force/∂q (6×6 per node, triplets on the model's DOFs) and
+  // ∂force/∂(pavement height): raising the pavement by dz presses every node in contact.
+  std::vector<Eigen::Triplet<double>> stiffness;
+  Eigen::VectorXd force_per_height;
+  double force_z_per_height = 0.0;  // ∂F_z/∂(pavement height), N/m
+};
+
+// The contact of the tire in `state` (model = the tire's ShellModel, nodes numbered as the mesh)
+// with the pavement `surface` at `pose` (pavement/motion.hpp), from the accepted `history` (empty:
+// nothing touched before). Throws std::invalid_argument for mismatched sizes.
+ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure::ShellModel& model,
+                                  const structure::ShellState& state,
+                                  const pavement::Surface& surface,
+                                  const pavement::PavementPose& pose, const ContactHistory& history,
+                                  bool with_tangent);
+
+}  // namespace tpn::contact

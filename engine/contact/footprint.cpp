@@ -1,0 +1,321 @@
+// Static footprints under load control; see footprint.hpp.
+#include "contact/footprint.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <Eigen/SparseCholesky>
+
+#include "core/error.hpp"
+#include "pavement/motion.hpp"
+#include "structure/follower_pressure.hpp"
+#include "structure/linear_static.hpp"
+
+namespace tpn::contact {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+pavement::PavementPose StaticPose(double height_m) {
+  pavement::PavementMotion still;
+  still.height_m = height_m;
+  return pavement::PoseAt(still, 0.0);
+}
+
+// The patch grid of an evaluation: each mesh node's outer point on the pavement plane and its
+// gap (beads, which never touch, as far away).
+PatchGrid GridOf(const tire::ShellMesh& mesh, const ContactSurface& contact,
+                 const ContactEvaluation& ev) {
+  PatchGrid grid;
+  grid.stations = mesh.circumferential_divisions;
+  grid.meridional = mesh.meridional_nodes;
+  grid.position_m.assign(mesh.nodes_m.size(), Eigen::Vector2d::Zero());
+  grid.gap_m.assign(mesh.nodes_m.size(), std::numeric_limits<double>::max());
+  for (std::size_t k = 0; k < contact.nodes.size(); ++k) {
+    grid.position_m[contact.nodes[k]] = ev.nodes[k].point_m.head<2>();
+    grid.gap_m[contact.nodes[k]] = ev.nodes[k].gap_m;
+  }
+  for (int r : mesh.rim_nodes) {
+    grid.position_m[r] = mesh.nodes_m[r].head<2>();
+  }
+  return grid;
+}
+
+// Everything the load steps share.
+struct Solver {
+  Solver(const structure::TireStructure& t, const pavement::Surface& s, const FootprintOptions& o,
+         const structure::CorotationalModel& c, const ContactSurface& cs,
+         const FootprintProgress& p)
+      : tire(t), surface(s), options(o), cr(c), contact(cs), progress(p) {}
+  const structure::TireStructure& tire;
+  const pavement::Surface& surface;
+  const FootprintOptions& options;
+  const structure::CorotationalModel& cr;
+  const ContactSurface& contact;
+  const FootprintProgress& progress;
+  structure::FreeDofs free;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  bool analyzed = false;
+  bool factored = false;     // ldlt holds a usable factorisation
+  int factored_active = -1;  // nodes in contact and slipping when it was computed
+  int factored_slipping = -1;
+  int factorizations = 0;
+  double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
+
+  struct Iterate {
+    structure::InternalForces internal;
+    Eigen::VectorXd pressure;
+    ContactEvaluation contact;
+    Eigen::VectorXd residual;
+  };
+
+  Iterate Evaluate(const structure::ShellState& q, double height_m, const ContactHistory& history,
+                   bool tangent) const {
+    Iterate it;
+    it.internal = structure::CorotationalInternalForces(
+        cr, q, tangent ? structure::Tangent::kInitialStress : structure::Tangent::kNone);
+    it.pressure =
+        structure::AssembleFollowerPressure(tire.model, q.Positions(tire.model), tire.inflation);
+    it.contact =
+        EvaluateContact(contact, tire.model, q, surface, StaticPose(height_m), history, tangent);
+    it.residual = it.internal.force - it.pressure - it.contact.force;
+    return it;
+  }
+
+  // Factorises K = K_t − L + K_c at the iterate (footprint.hpp); false if singular.
+  bool Factorize(const structure::ShellState& q, const Iterate& e) {
+    SparseMatrix k = e.internal.tangent;
+    k -= structure::AssemblePressureLoadStiffness(tire.model, q.Positions(tire.model),
+                                                  tire.inflation);
+    SparseMatrix kc(k.rows(), k.cols());
+    kc.setFromTriplets(e.contact.stiffness.begin(), e.contact.stiffness.end());
+    k += kc;
+    const SparseMatrix k_ff = structure::RestrictToFree(k, free);
+    const Clock::time_point t0 = Clock::now();
+    if (!analyzed) {
+      ldlt.analyzePattern(k_ff);
+      analyzed = true;
+    }
+    ldlt.factorize(k_ff);
+    ++factorizations;
+    factor_s += SecondsSince(t0);
+    factored = ldlt.info() == Eigen::Success;
+    return factored;
+  }
+
+  // Newton on the bordered system to F_z = load_N from (q, z, history). Returns the converged
+  // evaluation; q, z updated. Modified Newton: the factorisation is kept (also into the next
+  // load, where its first iteration is then the tangent predictor) while the set of nodes in
+  // contact and slipping is that of the factorisation and the residual falls by refactor_ratio
+  // per iteration. Throws core::NumericalError when it does not converge.
+  Iterate Solve(double load_N, structure::ShellState* q, double* height_m,
+                const ContactHistory& history, int* iterations) {
+    const double h = contact.node_spacing_m;
+    const double max_dz = options.max_height_step_ratio * h;
+    int previous_active = -1;
+    double last_residual = 0.0, previous_residual = 0.0;
+    for (int it = 1; it <= options.max_iterations; ++it) {
+      Clock::time_point t0 = Clock::now();
+      Iterate e = Evaluate(*q, *height_m, history, false);
+      const Eigen::VectorXd r_free = structure::RestrictToFree(e.residual, free);
+      const double reference = structure::RestrictToFree(e.pressure, free).norm();
+      const double residual = r_free.norm() / reference;
+      const double fz = e.contact.resultants.force_N.z();
+      const int active = e.contact.resultants.nodes_in_contact;
+      const int slipping = e.contact.resultants.nodes_slipping;
+      last_residual = residual;
+      if (!std::isfinite(residual)) break;
+      if (residual <= options.residual_tolerance &&
+          std::abs(fz - load_N) <= options.load_tolerance * load_N && active == previous_active) {
+        *iterations += it - 1;
+        return e;
+      }
+      previous_active = active;
+      const bool slow = it > 1 && residual > options.refactor_ratio * previous_residual;
+      previous_residual = residual;
+      const bool refactor = !factored || slow || active != factored_active ||
+                            slipping != factored_slipping || e.contact.resultants.force_N.z() == 0;
+      if (refactor) {
+        e = Evaluate(*q, *height_m, history, true);
+        assembly_s += SecondsSince(t0);
+        if (!Factorize(*q, e)) break;
+        factored_active = active;
+        factored_slipping = slipping;
+      } else {
+        assembly_s += SecondsSince(t0);
+        // The height derivative of the contact force at this iterate (cheap: contact only).
+        e.contact =
+            EvaluateContact(contact, tire.model, *q, surface, StaticPose(*height_m), history, true);
+      }
+      t0 = Clock::now();
+      const Eigen::VectorXd a = ldlt.solve(-r_free);
+      double dz = 0.0;
+      Eigen::VectorXd dq = a;
+      const double beta = e.contact.force_z_per_height;
+      if (beta > 0.0) {
+        const Eigen::VectorXd b = structure::RestrictToFree(e.contact.force_per_height, free);
+        const Eigen::VectorXd c = ldlt.solve(b);
+        const double schur = beta - b.dot(c);
+        dz = schur > 0.0 ? (load_N - fz + b.dot(a)) / schur : max_dz;
+        dz = std::clamp(dz, -max_dz, max_dz);
+        dq += dz * c;
+      } else {
+        dz = 0.1 * h;  // nothing touches yet: probe upward
+      }
+      solve_s += SecondsSince(t0);
+      if (options.report_iterations && progress) {
+        progress(
+            fmt::format("    iteration {:2d}: F_z {:8.1f} N (target {:.1f}), relative residual "
+                        "{:.2e}, {} nodes in contact ({} slipping), pavement at {:.3f} mm{}",
+                        it, fz, load_N, residual, active, slipping, *height_m * 1e3,
+                        refactor ? ", refactored" : ""));
+      }
+      if (!dq.allFinite()) break;
+      q->Apply(structure::ExpandFromFree(dq, free));
+      *height_m += dz;
+    }
+    throw core::NumericalError(fmt::format(
+        "footprint: the load step to {:.1f} N did not converge in {} Newton iterations (relative "
+        "residual {:.3e}, pavement height {:.4f} m); try more footprint load steps or a finer mesh",
+        load_N, options.max_iterations, last_residual, *height_m));
+  }
+};
+
+}  // namespace
+
+bool FootprintOptions::IsValid(std::string* why) const {
+  auto fail = [why](std::string message) {
+    if (why != nullptr) *why = std::move(message);
+    return false;
+  };
+  if (!contact.IsValid(why)) return false;
+  if (!(load_tolerance > 0.0 && load_tolerance <= 0.05))
+    return fail(fmt::format("load_tolerance = {:g}: must be in (0, 0.05]", load_tolerance));
+  if (!(residual_tolerance > 0.0 && residual_tolerance < 1.0))
+    return fail(fmt::format("residual_tolerance = {:g}: must be in (0, 1)", residual_tolerance));
+  if (max_iterations < 1)
+    return fail(fmt::format("max_iterations = {}: must be ≥ 1", max_iterations));
+  if (load_steps < 1) return fail(fmt::format("load_steps = {}: must be ≥ 1", load_steps));
+  if (!(refactor_ratio >= 0.0 && refactor_ratio < 1.0))
+    return fail(fmt::format("refactor_ratio = {:g}: must be in [0, 1)", refactor_ratio));
+  if (!(max_height_step_ratio > 0.0))
+    return fail(fmt::format("max_height_step_ratio = {:g}: must be > 0", max_height_step_ratio));
+  return true;
+}
+
+FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavement::Surface& surface,
+                             std::vector<double> loads_N, const FootprintOptions& options,
+                             const FootprintProgress& progress) {
+  const Clock::time_point start = Clock::now();
+  std::string why;
+  if (!options.IsValid(&why)) {
+    core::InputErrorInfo info;
+    info.problem = "footprint options: " + why;
+    throw core::InputError(info);
+  }
+  if (loads_N.empty()) {
+    throw core::InputError(
+        core::ValueError("--load-N", "", "no load given", "one or more loads > 0 N"));
+  }
+  for (double w : loads_N) {
+    if (!(w > 0.0 && w < 1e5)) {
+      throw core::InputError(
+          core::ValueError("--load-N", w, "not a wheel load", "0 < load < 100000 N"));
+    }
+  }
+  std::sort(loads_N.begin(), loads_N.end());
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+
+  FootprintRun run;
+  run.contact = BuildContactSurface(tire.mesh, tire.inflation_Pa, options.contact);
+  const structure::CorotationalModel cr =
+      structure::MakeCorotationalModel(tire.model, tire.options.inflation.assembly);
+
+  // 1. Inflation on the fixed rim (tire_structure.hpp).
+  Clock::time_point t0 = Clock::now();
+  structure::LinearStaticProblem inflate;
+  inflate.constraints = tire.rim_constraints;
+  inflate.pressures = tire.inflation;
+  structure::NonlinearStaticResult inflated =
+      structure::SolveNonlinearStatic(cr, inflate, tire.options.inflation);
+  run.inflation = inflated.report;
+  run.inflation_s = SecondsSince(t0);
+  say(fmt::format("inflation to {:.0f} kPa: {}", tire.inflation_Pa * 1e-3,
+                  inflated.report.BriefReport()));
+
+  Solver solver(tire, surface, options, cr, run.contact, progress);
+  solver.free = structure::FreeDofsAfter(tire.model.DofCount(), tire.rim_constraints);
+  auto timings = [&] {
+    say(fmt::format("    assembly {:.2f} s, factor {:.2f} s ({}), solve {:.2f} s",
+                    solver.assembly_s, solver.factor_s, solver.factorizations, solver.solve_s));
+  };
+
+  // 2. First touch: the pavement at the lowest outer point of the inflated tire.
+  structure::ShellState q = inflated.state;
+  {
+    const ContactEvaluation ev =
+        EvaluateContact(run.contact, tire.model, q, surface, StaticPose(0.0), {}, false);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < ev.nodes.size(); ++k)
+      lowest =
+          std::min(lowest, ev.nodes[k].point_m.z() -
+                               surface.Height_m(ev.nodes[k].point_m.x(), ev.nodes[k].point_m.y()));
+    run.first_touch_height_m = lowest;
+  }
+  double height = run.first_touch_height_m;
+  // Every node's stick point starts below where it is on the inflated tire (contact.hpp).
+  ContactHistory history =
+      EvaluateContact(run.contact, tire.model, q, surface, StaticPose(height), {}, false).history;
+  double previous_load = 0.0;
+
+  // 3. Each load from the previous one in load_steps increments.
+  for (double load : loads_N) {
+    t0 = Clock::now();
+    Footprint fp;
+    fp.target_load_N = load;
+    const int factorizations_before = solver.factorizations;
+    Solver::Iterate e;
+    for (int s = 1; s <= options.load_steps; ++s) {
+      const double w = previous_load + (load - previous_load) * s / options.load_steps;
+      e = solver.Solve(w, &q, &height, history, &fp.iterations);
+      history = e.contact.history;  // accept the friction state of the increment
+    }
+    previous_load = load;
+    fp.load_N = e.contact.resultants.force_N.z();
+    fp.pavement_height_m = height;
+    fp.deflection_m = height - run.first_touch_height_m;
+    fp.resultants = e.contact.resultants;
+    fp.patch = TracePatch(GridOf(tire.mesh, run.contact, e.contact));
+    for (const NodeContact& n : e.contact.nodes) {
+      fp.peak_pressure_Pa = std::max(fp.peak_pressure_Pa, n.pressure_Pa);
+      fp.peak_longitudinal_Pa = std::max(fp.peak_longitudinal_Pa, std::abs(n.traction_Pa.x()));
+      fp.peak_lateral_Pa = std::max(fp.peak_lateral_Pa, std::abs(n.traction_Pa.y()));
+    }
+    fp.mean_pressure_Pa = fp.patch.area_m2 > 0 ? fp.load_N / fp.patch.area_m2 : 0.0;
+    fp.nodes = std::move(e.contact.nodes);
+    fp.state = q;
+    fp.factorizations = solver.factorizations - factorizations_before;
+    fp.seconds = SecondsSince(t0);
+    say(
+        fmt::format("load {:.0f} N: {} iterations, {:.2f} s; length {:.1f} mm, width {:.1f} mm, "
+                    "area {:.0f} mm², peak {:.0f} kPa",
+                    load, fp.iterations, fp.seconds, fp.patch.length_m * 1e3,
+                    fp.patch.width_m * 1e3, fp.patch.area_m2 * 1e6, fp.peak_pressure_Pa * 1e-3));
+    run.footprints.push_back(std::move(fp));
+    if (options.report_iterations) timings();
+  }
+  run.total_s = SecondsSince(start);
+  return run;
+}
+
+}  // namespace tpn::contact

@@ -1,0 +1,7 @@
+# Unit tests of tpn::contact: normal law, friction return map, resultants, patch outline.
+tpn_add_gtest(NAME unit_contact
+  SOURCES
+    contact_test.cpp
+    patch_test.cpp
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core
+  LABELS unit)
