@@ -4,6 +4,7 @@
 tpn_add_module(NAME structure
   SOURCES
     corotational.cpp
+    explicit_dynamics.cpp
     damping.cpp
     follower_pressure.cpp
     frequency_response.cpp

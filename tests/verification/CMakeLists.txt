@@ -6,4 +6,10 @@ tpn_add_gtest(NAME verification_acoustics
     acoustics_white_noise_test.cpp
   DEPS tpn::acoustics
   LABELS verification)
+# Explicit dynamics of the whole quick tire: rigid spin (angular momentum), prescribed hub.
+tpn_add_gtest(NAME verification_explicit
+  SOURCES
+    explicit_rolling_test.cpp
+  DEPS tpn::structure tpn::core
+  LABELS verification)
 add_subdirectory(structure)

@@ -4,6 +4,7 @@ tpn_add_gtest(NAME unit_structure
     assembly_test.cpp
     corotational_test.cpp
     damping_test.cpp
+    explicit_dynamics_test.cpp
     frequency_response_test.cpp
     follower_pressure_test.cpp
     modal_test.cpp
