@@ -6,5 +6,6 @@ tpn_add_module(NAME contact
     contact.cpp
     patch.cpp
     footprint.cpp
+    rolling.cpp
   DEPS tpn::structure tpn::pavement tpn::tire tpn::core Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

@@ -68,6 +68,7 @@ struct Solver {
   int factored_active = -1;  // nodes in contact and slipping when it was computed
   int factored_slipping = -1;
   int factorizations = 0;
+  double last_schur = 0.0;  // β − bᵀK⁻¹b of the last iteration: the loaded tire's k_v
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
 
   struct Iterate {
@@ -164,6 +165,7 @@ struct Solver {
         const Eigen::VectorXd b = structure::RestrictToFree(e.contact.force_per_height, free);
         const Eigen::VectorXd c = ldlt.solve(b);
         const double schur = beta - b.dot(c);
+        last_schur = schur;
         dz = schur > 0.0 ? (load_N - fz + b.dot(a)) / schur : max_dz;
         dz = std::clamp(dz, -max_dz, max_dz);
         dq += dz * c;
@@ -303,6 +305,8 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
     }
     fp.mean_pressure_Pa = fp.patch.area_m2 > 0 ? fp.load_N / fp.patch.area_m2 : 0.0;
     fp.nodes = std::move(e.contact.nodes);
+    fp.history = history;
+    fp.vertical_stiffness_N_m = solver.last_schur;
     fp.state = q;
     fp.factorizations = solver.factorizations - factorizations_before;
     fp.seconds = SecondsSince(t0);

@@ -74,7 +74,9 @@ struct Footprint {
   double peak_longitudinal_Pa = 0.0;  // max |t_x|
   double peak_lateral_Pa = 0.0;       // max |t_y|
   ContactResultants resultants;
-  std::vector<NodeContact> nodes;  // one per ContactSurface node
+  std::vector<NodeContact> nodes;       // one per ContactSurface node
+  ContactHistory history;               // the accepted friction state (stick points, slip)
+  double vertical_stiffness_N_m = 0.0;  // k_v = β − bᵀK⁻¹b at the solution (tire + contact)
   structure::ShellState state;
   int iterations = 0;
   int factorizations = 0;

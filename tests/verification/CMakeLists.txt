@@ -13,3 +13,9 @@ tpn_add_gtest(NAME verification_explicit
   DEPS tpn::structure tpn::core
   LABELS verification)
 add_subdirectory(structure)
+# The rolling quick tire: energy balance, free rolling, slip and slip-angle force signs.
+tpn_add_gtest(NAME verification_rolling
+  SOURCES
+    rolling_test.cpp
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
+  LABELS verification)

@@ -15,5 +15,6 @@ Runner AddMeshCommand(CLI::App& app);
 Runner AddModesCommand(CLI::App& app);
 Runner AddFrfCommand(CLI::App& app);
 Runner AddFootprintCommand(CLI::App& app);
+Runner AddRollCommand(CLI::App& app);
 
 }  // namespace tpn::cli

@@ -20,7 +20,8 @@ int RunTpn(int argc, char** argv) {
       "Available now: `check` (validate a case file), `spectrum` (A-weighted one-third-octave\n"
       "spectrum and overall dB(A) of a pressure record), `mesh` (the tire's shell mesh),\n"
       "`modes` (natural modes of the inflated tire on its rim), `frf` (its point\n"
-      "mobility at the crown) and `footprint` (static contact patches under load)."};
+      "mobility at the crown), `footprint` (static contact patches under load) and `roll`\n"
+      "(the rolling tire in time: forces, tread motion)."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
@@ -34,6 +35,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddModesCommand);
   add(tpn::cli::AddFrfCommand);
   add(tpn::cli::AddFootprintCommand);
+  add(tpn::cli::AddRollCommand);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,140 @@
+// The rolling tire in time (issue 4, "Rolling"; thesis Ch 3, 5, 6) in the Lagrangian frame: the
+// axle fixed, the pavement moving under it (pavement/motion.hpp), the rim turning.
+//
+// Stages:
+//   1. the static footprint at the wheel load (footprint.hpp): inflation, then the pavement
+//      brought up under load control — the state, pavement height, friction history and the
+//      vertical stiffness k_v = ∂F_z/∂z of the loaded tire;
+//   2. the tire set spinning at ω0 as a rigid body about the axle, the pavement set moving, and
+//      the explicit central-difference integration (structure/explicit_dynamics.hpp) of the
+//      co-rotational shell under follower pressure with the contact of contact.hpp called every
+//      step (its friction history accepted every step);
+//   3. `settle_revolutions` rolled to reach the steady state, then `revolutions` recorded:
+//      forces, hub state, contact counts and energies at a fixed sample interval.
+// Why explicit: a rolling revolution needs ~5000 steps of 2·10⁻⁵ s for the air model anyway, and an
+// explicit step costs one internal-force evaluation (no factorisation), stick–slip included; an
+// implicit generalized-α step would need a factorisation and 3–5 Newton iterations per step
+// (≈ 1.5 s on the standard mesh: 2 hours a revolution). The stable step is computed
+// (EstimateStableStep); rotary inertia is scaled (explicit_dynamics.hpp) and `mass_scaling`
+// multiplies all masses by s² to lengthen the step by s — only for slow, quasi-static rolling
+// (10 km/h, Fig 5.6–5.7), where inertia forces are small: it is reported, never silent.
+//
+// Rim. Prescribed ω (the slip ratio's, S = 1 − ω r_e/V, Eq 5.6, r_e the free-rolling radius) or
+// a free hub under zero torque, which finds the free-rolling ω by itself (zero torque = zero
+// longitudinal force without rolling resistance). r_e for a prescribed slip comes from
+// RollingSetup::free_rolling_omega_rad_s, else from the estimate r_e = R − δ/3 (R the unloaded
+// outer radius, δ the static deflection; the classic rigid-tread estimate, e.g. Pacejka, "Tire
+// and Vehicle Dynamics", 2012, §7.2), reported as such.
+//
+// Load. The pavement's height is a degree of freedom: m_p z̈ = W − F_z − c ż, with m_p = k_v/ω_p²
+// (ω_p = 2π·pavement_heave_Hz, default 15 Hz: a car's wheel hop, so the load follows the tire
+// slowly, below its first modes) and critical damping c = 2√(k_v m_p). The mean F_z is W; the
+// centrifugal growth at speed raises the pavement's mean position instead of the load.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "contact/contact.hpp"
+#include "contact/footprint.hpp"
+#include "pavement/motion.hpp"
+#include "pavement/surface.hpp"
+#include "structure/explicit_dynamics.hpp"
+#include "structure/tire_structure.hpp"
+
+namespace tpn::contact {
+
+// The operating point of a rolling run (core::OperatingPoint in SI).
+struct RollingSetup {
+  double speed_m_s = 70.0 / 3.6;
+  double load_N = 3000.0;
+  double slip_ratio = 0.0;  // S = 1 − ω r_e / V; > 0 braking, < 0 driving
+  bool free_hub = true;     // S = 0 only: the rim free under zero torque (file comment)
+  pavement::MotionKind turning = pavement::MotionKind::kStraight;
+  double turning_radius_m = 100.0;
+  double slip_angle_rad = 0.0;
+  // The free-rolling ω if known (from a free-hub run); NaN: the r_e = R − δ/3 estimate.
+  double free_rolling_omega_rad_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct RollingOptions {
+  FootprintOptions footprint;           // stage 1, and the contact law of the run
+  structure::ExplicitOptions dynamics;  // stage 2 (step, damping, rotary inertia)
+  double settle_revolutions = 0.5;      // ≥ 0
+  double revolutions = 1.0;             // recorded, > 0
+  double sample_interval_s = 2e-5;      // forces and hub sampled at this interval (or every step)
+  double mass_scaling = 1.0;            // s ≥ 1: masses × s², Δt × s (file comment)
+  double pavement_heave_Hz = 15.0;      // f_p of the load control (file comment), > 0
+  // Structural damping: mass-proportional, on the motion relative to the hub (it costs nothing
+  // per step and does not brake the rigid rotation), α = 2ζ·2πf_ref, so ζ = damping_ratio at
+  // f_ref and ζ·f_ref/f elsewhere. Defaults: the thesis's ζ = 0.04 (§3.5) at 100 Hz, the first
+  // tread modes (93.6 Hz, Fig 3.13): the spin-up transient and the hub's torsion die out within
+  // the settling; the ~750 Hz element-passing artefact (DESIGN.md §5 (e)) is hardly damped
+  // (ζ ≈ 0.005), on purpose. Stiffness-proportional damping would shorten the stable step ~8×.
+  // Used unless dynamics.mass_damping_per_s is set; 0 = undamped.
+  double damping_ratio = 0.04;
+  double damping_frequency_Hz = 100.0;
+
+  bool IsValid(std::string* why) const;
+};
+
+// One sample of the recorded run.
+struct RollingSample {
+  double time_s = 0.0;
+  ContactResultants contact;  // Fx, Fy, Fz, Mz of the pavement on the tire (axle frame)
+  double hub_omega_rad_s = 0.0;
+  double hub_torque_N_m = 0.0;  // drive (prescribed ω) or applied (free hub: 0)
+  double pavement_height_m = 0.0;
+  double energy_balance = 0.0;  // ExplicitEnergies::balance_error
+};
+
+// What an observer sees after each step of the recorded stage.
+struct RollingFrame {
+  const structure::ExplicitIntegrator& integrator;
+  const ContactSurface& surface;     // the contact nodes (ids of contact.nodes)
+  const ContactEvaluation& contact;  // of this step
+  double pavement_height_m;
+  bool recording;  // false while settling
+};
+
+struct RollingResult {
+  FootprintRun footprint;  // stage 1 (one load)
+  structure::StableStep stable_step;
+  double time_step_s = 0.0;
+  double omega_start_rad_s = 0.0;   // ω0 the run started with
+  double effective_radius_m = 0.0;  // r_e used for ω (estimate, given, or V/ω of the free hub)
+  bool effective_radius_estimated = false;
+  double mean_omega_rad_s = 0.0;       // recorded stage
+  std::vector<RollingSample> samples;  // recorded stage
+  ContactEvaluation last_contact;      // at the end
+  structure::ExplicitSummary dynamics;
+  double settle_s = 0.0;    // simulated time settled
+  double recorded_s = 0.0;  // simulated time recorded
+  double total_s = 0.0;     // wall clock
+  // Means over the recorded stage.
+  Eigen::Vector3d mean_force_N = Eigen::Vector3d::Zero();
+  double mean_moment_z_Nm = 0.0;
+  double fz_relative_fluctuation = 0.0;  // (max − min)/mean of F_z over the recorded stage
+  // The same of F_z averaged over one element-passing period 2π/(N ω) (moving mean): the
+  // fluctuation left once the faceted tread's impacts (DESIGN.md §5 (e)) are averaged out.
+  double fz_smoothed_fluctuation = 0.0;
+};
+
+using RollingObserver = std::function<void(const RollingFrame&)>;
+using RollingProgress = std::function<void(const std::string&)>;
+
+// Rolls the tire (file comment). Throws core::InputError for invalid options or setup, or a graded
+// mesh; core::NumericalError if a stage fails (naming it), the last good state then lost only for
+// that stage.
+RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface& surface,
+                   const RollingSetup& setup, const RollingOptions& options,
+                   const RollingProgress& progress = {}, const RollingObserver& observer = {});
+
+// The setup of a case's operating point (free hub when S = 0).
+RollingSetup SetupFromCase(const core::OperatingPoint& op);
+
+}  // namespace tpn::contact

@@ -1,0 +1,107 @@
+// The rolling quick tire (contact/rolling.hpp): energy balance without friction and damping, free
+// rolling (zero longitudinal force, the free-rolling radius), the sign of the longitudinal force
+// under braking and driving slip and of the lateral force under a slip angle, Coulomb bounds.
+// Quick preset (24 × 21): its faceted tread hits the road 24 times a revolution, so the forces
+// fluctuate strongly; the checks use means over the recorded revolution.
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "contact/rolling.hpp"
+#include "core/case.hpp"
+#include "pavement/surface.hpp"
+#include "structure/tire_structure.hpp"
+
+namespace tpn::contact {
+namespace {
+
+const structure::TireStructure& QuickTire() {
+  static const structure::TireStructure tire = structure::BuildTireStructure(
+      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml"));
+  return tire;
+}
+
+RollingOptions Options(double friction, double revolutions = 0.5, double settle = 0.5) {
+  RollingOptions o;
+  o.footprint.contact.friction = friction;
+  o.damping_ratio = friction == 0.0 ? 0.0 : o.damping_ratio;  // frictionless: no dissipation
+  o.revolutions = revolutions;
+  o.settle_revolutions = settle;
+  return o;
+}
+
+RollingResult RollQuick(const RollingSetup& setup, const RollingOptions& options) {
+  const RollingResult r = Roll(QuickTire(), pavement::Surface::Smooth(), setup, options);
+  fmt::print(
+      "S = {:+.2f}, α = {:.1f}°: mean F = ({:.1f}, {:.1f}, {:.1f}) N, ω {:.3f} rad/s, "
+      "F_z fluctuation {:.1f} % ({:.1f} % per passing period), energy balance {:.2e}, "
+      "{:.1f} s\n",
+      setup.slip_ratio, setup.slip_angle_rad * 180 / std::numbers::pi, r.mean_force_N.x(),
+      r.mean_force_N.y(), r.mean_force_N.z(), r.mean_omega_rad_s, 100 * r.fz_relative_fluctuation,
+      100 * r.fz_smoothed_fluctuation, r.dynamics.max_balance_error, r.total_s);
+  return r;
+}
+
+TEST(Rolling, FrictionlessRevolutionConservesEnergy) {
+  RollingSetup setup;  // 70 km/h, 3000 N, free hub
+  const RollingResult r = RollQuick(setup, Options(0.0, 1.0, 0.0));
+  // Reference: the integrator's energy balance E_kin + E_strain − W_pressure − W_contact − W_hub
+  // (explicit_dynamics.hpp); issue 4 bound: drift < 1 % over one revolution.
+  EXPECT_LT(r.dynamics.max_balance_error, 0.01);
+  // Frictionless: no longitudinal or lateral force on average (only the tread's impacts).
+  EXPECT_LT(std::abs(r.mean_force_N.x()), 0.02 * setup.load_N);
+  EXPECT_LT(std::abs(r.mean_force_N.y()), 1e-6 * setup.load_N);
+  // Load control: the mean vertical force is the wheel load.
+  EXPECT_NEAR(r.mean_force_N.z(), setup.load_N, 0.03 * setup.load_N);
+}
+
+TEST(Rolling, FreeHubFindsFreeRollingWithZeroLongitudinalForce) {
+  RollingSetup setup;
+  const RollingResult r = RollQuick(setup, Options(0.7));
+  // Free rolling (zero torque, no damping): Fx → 0 (Eq 5.6 S = 0); tolerance 2 % of Fz, the
+  // quick tread's impact noise on the mean over half a revolution.
+  EXPECT_LT(std::abs(r.mean_force_N.x()), 0.02 * setup.load_N);
+  // A stationary patch: F_z averaged over each element-passing period is steady; 5 % on the
+  // quick mesh (24 facets), 1 % is the standard mesh's figure in the issue-4 note.
+  EXPECT_LT(r.fz_smoothed_fluctuation, 0.05);
+  // The free-rolling radius lies between the loaded radius and the unloaded one: R − δ < r_e < R.
+  const Footprint& fp = r.footprint.footprints.front();
+  const double outer_m = -r.footprint.first_touch_height_m;
+  EXPECT_GT(r.effective_radius_m, outer_m - fp.deflection_m);
+  EXPECT_LT(r.effective_radius_m, outer_m);
+  fmt::print(
+      "free rolling: r_e = {:.4f} m (R = {:.4f} m, δ = {:.1f} mm; thesis 8.35 rad/s at "
+      "10 km/h ⇒ 0.333 m)\n",
+      r.effective_radius_m, outer_m, fp.deflection_m * 1e3);
+}
+
+TEST(Rolling, BrakingAndDrivingSlipReverseTheLongitudinalForce) {
+  RollingSetup braking;
+  braking.slip_ratio = 0.1;
+  const RollingResult b = RollQuick(braking, Options(0.7));
+  RollingSetup driving;
+  driving.slip_ratio = -0.1;
+  const RollingResult d = RollQuick(driving, Options(0.7));
+  // Braking (S > 0): the road pushes the tire backwards, Fx < 0; driving (S < 0): Fx > 0
+  // (thesis §5.3, Fig 5.6: sign change through free rolling). Both bounded by μFz (Coulomb).
+  EXPECT_LT(b.mean_force_N.x(), -0.05 * braking.load_N);
+  EXPECT_GT(d.mean_force_N.x(), 0.05 * driving.load_N);
+  EXPECT_LT(std::abs(b.mean_force_N.x()), 0.7 * b.mean_force_N.z() * 1.05);
+  EXPECT_LT(std::abs(d.mean_force_N.x()), 0.7 * d.mean_force_N.z() * 1.05);
+}
+
+TEST(Rolling, SlipAngleGivesALateralForceTowardsTheWheelHeading) {
+  RollingSetup setup;
+  setup.slip_angle_rad = 3.0 * std::numbers::pi / 180;
+  const RollingResult r = RollQuick(setup, Options(0.7));
+  // pavement/motion.hpp: α > 0 (wheel pointing right of its path) drags the tread to −y: Fy < 0,
+  // a substantial share of μFz at 3° (Fig 6.7: near the peak above 3.5°), bounded by it.
+  EXPECT_LT(r.mean_force_N.y(), -0.1 * setup.load_N);
+  EXPECT_GT(r.mean_force_N.y(), -0.7 * r.mean_force_N.z() * 1.05);
+}
+
+}  // namespace
+}  // namespace tpn::contact
