@@ -76,6 +76,60 @@ Vec3<T> SmallRotationLog(const Mat3<T>& r) {
   return v * (atan2(s, c) / s);
 }
 
+// Adjoint of SmallRotationLog: M̄ = ∂(θ̄ · log M)/∂M for a given θ̄ (same two branches).
+// θ = g v with g(s², c) = φ/s (series 1 + s²/6 + 3s⁴/40 near 0); v̄ = g θ̄ + 2 (θ̄·v) ∂g/∂s² v,
+// c̄ = (θ̄·v) ∂g/∂c, and v = ½ vee(M − Mᵀ), c = ½(tr M − 1) give M̄ = ½ [v̄]× + ½ c̄ I.
+Mat3<double> SmallRotationLogAdjoint(const Mat3<double>& r, const Vec3<double>& theta_bar) {
+  const Vec3<double> v(0.5 * (r(2, 1) - r(1, 2)), 0.5 * (r(0, 2) - r(2, 0)),
+                       0.5 * (r(1, 0) - r(0, 1)));
+  const double c = 0.5 * (r.trace() - 1.0);
+  const double s2 = v.squaredNorm();
+  double g = 0, dg_ds2 = 0, dg_dc = 0;
+  if (s2 < 1e-8) {
+    g = 1.0 + s2 / 6.0 + s2 * s2 * (3.0 / 40.0);
+    dg_ds2 = 1.0 / 6.0 + s2 * (3.0 / 20.0);
+  } else {
+    // φ = atan2(s, c): ∂φ/∂s = c/h, ∂φ/∂c = −s/h, h = s² + c² (1 for an exact rotation).
+    const double s = std::sqrt(s2);
+    const double h = s2 + c * c;
+    g = std::atan2(s, c) / s;
+    dg_ds2 = (c / h - g) / (2.0 * s2);
+    dg_dc = -1.0 / h;
+  }
+  const double g_bar = theta_bar.dot(v);
+  const Vec3<double> v_bar = g * theta_bar + (2.0 * g_bar * dg_ds2) * v;
+  const double c_bar = g_bar * dg_dc;
+  Mat3<double> m_bar;
+  m_bar << c_bar, -v_bar(2), v_bar(1), v_bar(2), c_bar, -v_bar(0), -v_bar(1), v_bar(0), c_bar;
+  return 0.5 * m_bar;
+}
+
+// Adjoint of FrameOf: adds ∂(tr(T̄ᵀ T))/∂x_i to x_bar[i] for the frame T = FrameOf(x).
+void FrameAdjoint(const std::array<Vec3<double>, 4>& x, const Mat3<double>& t,
+                  const Mat3<double>& t_bar, std::array<Vec3<double>, 4>& x_bar) {
+  const Vec3<double> d1 = x[2] - x[0];
+  const Vec3<double> d2 = x[3] - x[1];
+  const Vec3<double> n = d1.cross(d2);
+  const Vec3<double> g1 = (x[1] + x[2] - x[0] - x[3]) * 0.25;
+  const Vec3<double> e1 = t.col(0), e3 = t.col(2);
+  const double p_norm = (g1 - e3 * g1.dot(e3)).norm();
+  // e2 = e3 × e1.
+  const Vec3<double> e1_bar = t_bar.col(0) + t_bar.col(1).cross(e3);
+  Vec3<double> e3_bar = t_bar.col(2) + e1.cross(t_bar.col(1));
+  // e1 = p/|p|, p = g1 − e3 (g1·e3).
+  const Vec3<double> p_bar = (e1_bar - e1 * e1.dot(e1_bar)) / p_norm;
+  const Vec3<double> g1_bar = p_bar - e3 * e3.dot(p_bar);
+  e3_bar -= g1.dot(e3) * p_bar + e3.dot(p_bar) * g1;
+  // e3 = n/|n|, n = d1 × d2.
+  const Vec3<double> n_bar = (e3_bar - e3 * e3.dot(e3_bar)) / n.norm();
+  const Vec3<double> d1_bar = d2.cross(n_bar);
+  const Vec3<double> d2_bar = n_bar.cross(d1);
+  x_bar[0] -= d1_bar + 0.25 * g1_bar;
+  x_bar[1] += 0.25 * g1_bar - d2_bar;
+  x_bar[2] += d1_bar + 0.25 * g1_bar;
+  x_bar[3] += d2_bar - 0.25 * g1_bar;
+}
+
 Mat3<Ad> Skew(const Vec3<Ad>& w) {
   Mat3<Ad> m;
   m << Ad(0), -w(2), w(1), w(2), Ad(0), -w(0), -w(1), w(0), Ad(0);
@@ -147,15 +201,22 @@ CorotationalModel MakeCorotationalModel(const ShellModel& model, const AssemblyO
   cr.model = &model;
   const int ne = static_cast<int>(model.quads.size());
   cr.rest_stiffness.resize(static_cast<std::size_t>(ne));
-  tbb::parallel_for(tbb::blocked_range<int>(0, ne, static_cast<std::size_t>(options.grain_size)),
-                    [&](const tbb::blocked_range<int>& r) {
-                      for (int e = r.begin(); e != r.end(); ++e) {
-                        const auto& section = model.sections[static_cast<std::size_t>(
-                            model.section_of_element[static_cast<std::size_t>(e)])];
-                        cr.rest_stiffness[static_cast<std::size_t>(e)] =
-                            ShellStiffness(model.ElementCoordinates(e), section, options.element);
-                      }
-                    });
+  cr.membrane_resultant.resize(static_cast<std::size_t>(ne));
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, ne, static_cast<std::size_t>(options.grain_size)),
+      [&](const tbb::blocked_range<int>& r) {
+        for (int e = r.begin(); e != r.end(); ++e) {
+          const auto slot = static_cast<std::size_t>(e);
+          const ElementNodes x = model.ElementCoordinates(e);
+          const auto& section =
+              model.sections[static_cast<std::size_t>(model.section_of_element[slot])];
+          cr.rest_stiffness[slot] = ShellStiffness(x, section, options.element);
+          for (int k = 0; k < kElementDofs; ++k) {
+            cr.membrane_resultant[slot].col(k) =
+                ElementMembraneResultants(x, section, ElementVector::Unit(k));
+          }
+        }
+      });
   return cr;
 }
 
@@ -190,6 +251,57 @@ ElementDeformation CorotationalDeformation(const ElementNodes& rest, const Eleme
   return out;
 }
 
+ElementForce CorotationalElementForce(const ElementNodes& rest, const ElementNodes& current,
+                                      const std::array<Eigen::Matrix3d, 4>& rotations,
+                                      const ElementMatrix& k0) {
+  // Forward: d exactly as CorotationalDeformation computes its value.
+  std::array<Vec3<double>, 4> x0{}, x{}, arm{};
+  Vec3<double> c0 = Vec3<double>::Zero(), c = Vec3<double>::Zero();
+  for (int i = 0; i < 4; ++i) {
+    x0[i] = rest[i];
+    x[i] = current[i];
+    c0 += 0.25 * rest[i];
+    c += x[i] * 0.25;
+  }
+  const Mat3<double> t0 = FrameOf(x0), t = FrameOf(x);
+  const Mat3<double> q = t0 * t.transpose();
+  std::array<Mat3<double>, 4> m{};
+  ElementForce out;
+  for (int i = 0; i < 4; ++i) {
+    arm[i] = x[i] - c;
+    m[i] = q * rotations[i];
+    out.d.segment<3>(kDofsPerNode * i) = q * arm[i] - (x0[i] - c0);
+    out.d.segment<3>(kDofsPerNode * i + 3) = SmallRotationLog<double>(m[i]);
+  }
+  const ElementVector lambda = k0 * out.d;
+  out.energy_J = 0.5 * out.d.dot(lambda);
+
+  // Backward with λ = K0 d: f = Jᵀ λ = ∂(λᵀ d)/∂q at q = 0 (file comment).
+  Mat3<double> q_bar = Mat3<double>::Zero();
+  std::array<Vec3<double>, 4> x_bar{};
+  Vec3<double> c_bar = Vec3<double>::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const Vec3<double> lambda_u = lambda.segment<3>(kDofsPerNode * i);
+    // d_u,i = Q (x_i − c) − (X_i − c0).
+    x_bar[i] = q.transpose() * lambda_u;
+    c_bar -= x_bar[i];
+    q_bar += lambda_u * arm[i].transpose();
+    // d_θ,i = log(M_i), M_i = Q (I + [δω_i]×) R_i: M̄ reaches Q as M̄ Rᵢᵀ and the spin through
+    // tr(M̄ᵀ Q [δω]× R_i) = tr(A [δω]×), A = R_i M̄ᵀ Q, i.e. ω̄ = (A12 − A21, A20 − A02, A01 − A10).
+    const Mat3<double> m_bar =
+        SmallRotationLogAdjoint(m[i], lambda.segment<3>(kDofsPerNode * i + 3));
+    q_bar += m_bar * rotations[i].transpose();
+    const Mat3<double> a = rotations[i] * m_bar.transpose() * q;
+    out.force.segment<3>(kDofsPerNode * i + 3) =
+        Vec3<double>(a(1, 2) - a(2, 1), a(2, 0) - a(0, 2), a(0, 1) - a(1, 0));
+  }
+  for (int i = 0; i < 4; ++i) x_bar[i] += 0.25 * c_bar;
+  // Q = T0 Tᵀ: T̄ = Q̄ᵀ T0.
+  FrameAdjoint(x, t, q_bar.transpose() * t0, x_bar);
+  for (int i = 0; i < 4; ++i) out.force.segment<3>(kDofsPerNode * i) = x_bar[i];
+  return out;
+}
+
 namespace {
 
 // G = Σ_k λ_k ∂²d_k/∂q² of one element by one-sided differences of Jᵀλ (file comment).
@@ -218,6 +330,26 @@ ElementMatrix ConsistentGeometricPart(const ElementNodes& rest, const ElementNod
   return 0.5 * (g + g.transpose());
 }
 
+// K_t of one element from its AD Jacobian (file comment), λ = K0 d and its resultants N.
+ElementMatrix ElementTangent(const ElementNodes& rest, const ElementNodes& current,
+                             const std::array<Eigen::Matrix3d, 4>& rotations,
+                             const ElementMatrix& k0, const ElementDeformation& def,
+                             const ElementVector& lambda, const Eigen::Vector3d& resultants,
+                             Tangent tangent) {
+  ElementMatrix kt = def.jacobian.transpose() * k0 * def.jacobian;
+  if (tangent == Tangent::kConsistent) {
+    kt += ConsistentGeometricPart(rest, current, rotations, def.jacobian, lambda);
+    return kt;
+  }
+  const Eigen::Matrix4d g = ElementGeometricStiffness(current, resultants);
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b) {
+      kt.block<3, 3>(kDofsPerNode * a, kDofsPerNode * b) += g(a, b) * Eigen::Matrix3d::Identity();
+    }
+  }
+  return kt;
+}
+
 }  // namespace
 
 InternalForces CorotationalInternalForces(const CorotationalModel& cr, const ShellState& state,
@@ -229,16 +361,17 @@ InternalForces CorotationalInternalForces(const CorotationalModel& cr, const She
     ThrowStateMismatch(model, state);
   }
   const int ne = static_cast<int>(model.quads.size());
-  struct ElementResult {
-    ElementVector force;
-    Eigen::Vector3d resultants;
-    double energy_J = 0.0;
-  };
-  std::vector<ElementResult> per(static_cast<std::size_t>(ne));
+  InternalForces result;
+  result.resultants.resize(static_cast<std::size_t>(ne));
+  // Per-element slots, allocated per call: ≈ 15 µs of the ≈ 2.5 ms on the standard tire, so not
+  // worth a pool kept across calls and the guard it would need against concurrent or nested ones.
+  std::vector<ElementVector> forces(static_cast<std::size_t>(ne));
+  std::vector<double> energies_J(static_cast<std::size_t>(ne));
   std::vector<ElementMatrix> tangents(want_tangent ? static_cast<std::size_t>(ne) : 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, ne, 64), [&](const tbb::blocked_range<int>& r) {
     for (int e = r.begin(); e != r.end(); ++e) {
-      const auto& quad = model.quads[static_cast<std::size_t>(e)];
+      const auto slot = static_cast<std::size_t>(e);
+      const auto& quad = model.quads[slot];
       const ElementNodes rest = model.ElementCoordinates(e);
       ElementNodes current;
       std::array<Eigen::Matrix3d, 4> rotations;
@@ -247,45 +380,38 @@ InternalForces CorotationalInternalForces(const CorotationalModel& cr, const She
         current[a] = rest[a] + state.displacement_m[n];
         rotations[a] = state.rotation[n];
       }
-      const ElementDeformation def = CorotationalDeformation(rest, current, rotations);
-      const ElementMatrix& k0 = cr.rest_stiffness[static_cast<std::size_t>(e)];
-      const ElementVector kd = k0 * def.d;
-      ElementResult& out = per[static_cast<std::size_t>(e)];
-      out.force = def.jacobian.transpose() * kd;
-      out.energy_J = 0.5 * def.d.dot(kd);
-      const auto& section = model.sections[static_cast<std::size_t>(
-          model.section_of_element[static_cast<std::size_t>(e)])];
-      out.resultants = ElementMembraneResultants(rest, section, def.d);
-      if (want_tangent) {
-        ElementMatrix& kt = tangents[static_cast<std::size_t>(e)];
-        kt = def.jacobian.transpose() * k0 * def.jacobian;
-        if (tangent == Tangent::kConsistent) {
-          kt += ConsistentGeometricPart(rest, current, rotations, def.jacobian, kd);
-        } else {
-          const Eigen::Matrix4d g = ElementGeometricStiffness(current, out.resultants);
-          for (int a = 0; a < 4; ++a) {
-            for (int b = 0; b < 4; ++b) {
-              kt.block<3, 3>(kDofsPerNode * a, kDofsPerNode * b) +=
-                  g(a, b) * Eigen::Matrix3d::Identity();
-            }
-          }
-        }
+      const ElementMatrix& k0 = cr.rest_stiffness[slot];
+      const auto& section =
+          model.sections[static_cast<std::size_t>(model.section_of_element[slot])];
+      if (!want_tangent) {
+        // Force only: the adjoint pass, no Jacobian.
+        const ElementForce ef = CorotationalElementForce(rest, current, rotations, k0);
+        forces[slot] = ef.force;
+        energies_J[slot] = ef.energy_J;
+        result.resultants[slot] = cr.membrane_resultant.empty()
+                                      ? ElementMembraneResultants(rest, section, ef.d)
+                                      : Eigen::Vector3d(cr.membrane_resultant[slot] * ef.d);
+        continue;
       }
+      const ElementDeformation def = CorotationalDeformation(rest, current, rotations);
+      const ElementVector kd = k0 * def.d;
+      forces[slot] = def.jacobian.transpose() * kd;
+      energies_J[slot] = 0.5 * def.d.dot(kd);
+      result.resultants[slot] = ElementMembraneResultants(rest, section, def.d);
+      tangents[slot] = ElementTangent(rest, current, rotations, k0, def, kd,
+                                      result.resultants[slot], tangent);
     }
   });
 
-  InternalForces result;
   result.force = Eigen::VectorXd::Zero(model.DofCount());
-  result.resultants.resize(static_cast<std::size_t>(ne));
   for (int e = 0; e < ne; ++e) {
-    const ElementResult& r = per[static_cast<std::size_t>(e)];
-    const auto& quad = model.quads[static_cast<std::size_t>(e)];
+    const auto slot = static_cast<std::size_t>(e);
+    const auto& quad = model.quads[slot];
     for (int a = 0; a < 4; ++a) {
       result.force.segment<kDofsPerNode>(GlobalDof(quad[a], 0)) +=
-          r.force.segment<kDofsPerNode>(kDofsPerNode * a);
+          forces[slot].segment<kDofsPerNode>(kDofsPerNode * a);
     }
-    result.strain_energy_J += r.energy_J;
-    result.resultants[static_cast<std::size_t>(e)] = r.resultants;
+    result.strain_energy_J += energies_J[slot];
   }
   if (!result.force.allFinite()) {
     throw core::NumericalError(

@@ -23,9 +23,10 @@
 // no energy and produce no force: the property the rolling tire needs.
 //
 // Internal force and tangent. With J = ∂d/∂q (24 × 24, q the element's nodal increments) the
-// internal force is the exact gradient f = Jᵀ K0 d; J is computed by forward automatic
-// differentiation of d(q) at q = 0 (Eigen's AutoDiffScalar), so it is exact to round-off and no
-// hand-derived spin-fitter/projector matrices are needed. Two tangents are offered:
+// internal force is the exact gradient f = Jᵀ K0 d; for the tangents J is computed by forward
+// automatic differentiation of d(q) at q = 0 (Eigen's AutoDiffScalar), so it is exact to round-off
+// and no hand-derived spin-fitter/projector matrices are needed (the force alone takes the adjoint
+// pass below). Two tangents are offered:
 //   kConsistent     K_t = Jᵀ K0 J + G,  G = Σ_k (K0 d)_k ∂²d_k/∂q², the exact linearisation of f.
 //                   G is formed per element by one-sided differences of the exact Jᵀ λ with
 //                   λ = K0 d frozen (24 extra Jacobians per element, steps 1e-7 of the element
@@ -41,6 +42,34 @@
 //                   (no extra Jacobians) and enough for Newton iterations, which then converge at a
 //                   fast linear rate instead of quadratically; the equilibrium found is the same
 //                   because the force is exact.
+// Force alone (Tangent::kNone, every explicit time step) without J. Forming J by forward AD
+// carries 24 derivative directions through every operation (≈ 15 µs per element); the force needs
+// only the one product Jᵀλ, λ = K0 d, which is the gradient of the scalar λᵀd(q) with λ frozen.
+// Choice: reverse-mode differentiation written by hand (Griewank & Walther, Evaluating
+// Derivatives, 2nd ed., SIAM 2008, ch. 3: the gradient of a scalar in one backward sweep at a
+// small multiple of the cost of evaluating it), through exactly the operations of d(q) above. The
+// alternative, the EICR projector form f = Pᵀ Hᵀ K0 d (Felippa & Haugen 2005), needs the
+// spin-lever matrix of the frame, which depends on how the frame is defined (they derive it for
+// their own frames, not for this diagonal-cross-product / projected-mean-ξ one), and the H(θ) of
+// this d_θ; the adjoint of this file's own d(q) carries both implicitly, so it equals the AD force
+// to round-off by construction, with nothing separately derived to get wrong. The backward pass
+// (CorotationalElementForce), with ·̄ the adjoint of a quantity (∂(λᵀd)/∂·):
+//   translations   d_u,i = Q (x_i − c) − (X_i − c0): x̄_j += Qᵀλ_u,j − ¼ Σ_i Qᵀλ_u,i (c the mean
+//                  of the x_i), Q̄ += λ_u,i (x_i − c)ᵀ;
+//   rotations      d_θ,i = log M_i, M_i = Q (I + [δω_i]×) R_i: θ = g v, v = ½ vee(M − Mᵀ),
+//                  c = ½(tr M − 1), g = atan2(s, c)/s (s = |v|; its series near 0), so
+//                  v̄ = g λ_θ,i + 2 (λ_θ,i·v) ∂g/∂s² v, c̄ = (λ_θ,i·v) ∂g/∂c, M̄ = ½[v̄]× + ½c̄ I;
+//                  then Q̄ += M̄ R_iᵀ and the nodal moment ω̄_i = −2 axial(R_i M̄ᵀ Q) (the spin
+//                  enters as tr(M̄ᵀ Q [δω]× R_i));
+//   frame          Q = T0 Tᵀ: T̄ = Q̄ᵀ T0; through e2 = e3 × e1, e1 = p/|p| (p = g1 − e3 (g1·e3),
+//                  g1 the mean ξ-direction), e3 = n/|n| (n = d1 × d2, the diagonals) back to x̄_i.
+// f = (x̄_i, ω̄_i) per node. Cost ≈ 0.5 µs per element, the same order as λ = K0 d itself, so the
+// 24 × 24 product and the stream of the K0 (18 MB on the standard tire) now matter; the membrane
+// resultants use a 3 × 24 matrix per element stored with K0 (CorotationalModel) in place of
+// rebuilding the 24 × 24 rotation of ElementMembraneResultants. Equality with the AD force
+// (tests/unit/structure/corotational_test.cpp): ≤ 1e-15 relative for the same d, ≤ 4e-13 against
+// the AD path's own d under rotations of up to π (the round-off of d itself), 6e-14 of max |f| on
+// the inflated quick tire. The tangents keep the AD Jacobian.
 // Valid for: small strains and local rotations (|d_θ| ≲ 0.1 rad per element) with arbitrary rigid
 // motion. Not included: the warping links of the element (ShellStiffness includes them in K0, the
 // frame here uses the projected mean plane), the change of thickness, follower loads (those are in
@@ -81,10 +110,13 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& rotation);
 Eigen::Matrix3d RotationMatrix(const Eigen::Vector3d& rotation_vector);
 
 // The per-element data the co-rotational form reuses at every evaluation: K0 = ShellStiffness of
-// the rest geometry.
+// the rest geometry, and the membrane resultants N = ElementMembraneResultants(X, section, d) as
+// the 3 × 24 matrix of that linear map (its columns are the resultants of the unit vectors).
 struct CorotationalModel {
   const ShellModel* model = nullptr;
   std::vector<ElementMatrix> rest_stiffness;  // K0 per element, global axes of the rest geometry
+  // Per element, N/m per unit d; empty: ElementMembraneResultants is called at every evaluation.
+  std::vector<Eigen::Matrix<double, 3, kElementDofs>> membrane_resultant;
 };
 
 // K0 of every element (parallel, oneTBB). Throws core::InputError for an invalid model or
@@ -99,6 +131,17 @@ struct ElementDeformation {
 ElementDeformation CorotationalDeformation(const ElementNodes& rest, const ElementNodes& current,
                                            const std::array<Eigen::Matrix3d, 4>& rotations);
 
+// d, E = ½ dᵀ K0 d and f = Jᵀ K0 d of one element without forming J: one backward (adjoint)
+// pass through d(q) (file comment). Equal to CorotationalDeformation's Jᵀ K0 d to round-off.
+struct ElementForce {
+  ElementVector d = ElementVector::Zero();
+  ElementVector force = ElementVector::Zero();
+  double energy_J = 0.0;
+};
+ElementForce CorotationalElementForce(const ElementNodes& rest, const ElementNodes& current,
+                                      const std::array<Eigen::Matrix3d, 4>& rotations,
+                                      const ElementMatrix& k0);
+
 struct InternalForces {
   Eigen::VectorXd force;                    // f_int = Σ_e Jᵀ K0 d, 6 per node, global
   Eigen::SparseMatrix<double> tangent;      // K_t (empty unless asked), pattern of K
@@ -108,7 +151,9 @@ struct InternalForces {
 
 enum class Tangent { kNone, kInitialStress, kConsistent };
 
-// Internal force (and the tangent asked for, see the file comment) of the whole model at `state`.
+// Internal force (and the tangent asked for, see the file comment) of the whole model at `state`;
+// with Tangent::kNone by the adjoint pass (CorotationalElementForce), with a tangent from the AD
+// Jacobian (the forces of the two agree to round-off).
 // Elements in parallel into per-element slots, summed in element order: bit-identical for any
 // thread count. Throws core::InputError if the state does not match the model, core::NumericalError
 // for an element that degenerates (a node crossing a diagonal) or a non-finite result.

@@ -1,18 +1,25 @@
 // Co-rotational shell (engine/structure/corotational): rigid motions of any size cost no energy
 // and give no force; small motions reproduce the linear element; the force is the exact gradient
 // of the energy; forces rotate with the body; the tangent at a rotated unstressed state is the
-// rotated linear stiffness and close to the finite-difference tangent at a stressed one; threads.
+// rotated linear stiffness and close to the finite-difference tangent at a stressed one; threads;
+// the adjoint force of the kNone path equals the Jacobian one (Jᵀ K0 d) to round-off.
 #include "structure/corotational.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
 
 #include <Eigen/Geometry>
 
+#include "core/case.hpp"
 #include "core/error.hpp"
 #include "structure/geometric_stiffness.hpp"
+#include "structure/nonlinear_static.hpp"
+#include "structure/tire_structure.hpp"
 
 namespace tpn::structure {
 namespace {
@@ -196,17 +203,115 @@ TEST(Corotational, OneAndTwoThreadsAreBitIdentical) {
   const ShellModel m = Plate(8, 6);
   const CorotationalModel cr = MakeCorotationalModel(m, AssemblyOptions{});
   const ShellState st = Deformed(m, 0.01, kBigRotation, Eigen::Vector3d::Zero());
-  InternalForces one, two;
+  InternalForces one, two, one_force, two_force;
   {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
     one = CorotationalInternalForces(cr, st, Tangent::kInitialStress);
+    one_force = CorotationalInternalForces(cr, st, Tangent::kNone);
   }
   {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
     two = CorotationalInternalForces(cr, st, Tangent::kInitialStress);
+    two_force = CorotationalInternalForces(cr, st, Tangent::kNone);
   }
   EXPECT_EQ((one.force - two.force).norm(), 0.0);
+  EXPECT_EQ((one_force.force - two_force.force).norm(), 0.0);
+  EXPECT_EQ(one_force.strain_energy_J, two_force.strain_energy_J);
   EXPECT_EQ((Eigen::MatrixXd(one.tangent) - Eigen::MatrixXd(two.tangent)).norm(), 0.0);
+}
+
+// One element (a 5 cm quad, warped by ±`warp_m` out of its plane) moved by a random rigid
+// rotation of up to π and a shift of up to 1 m, plus a random deformation of amplitude `scale`
+// (m per 5 cm, rad), compared with the forward-AD Jacobian J of CorotationalDeformation.
+struct AdjointCheck {
+  double against_ad = 0;      // ‖f − Jᵀ K0 d_AD‖∞ / ‖Jᵀ K0 d_AD‖∞
+  double against_same_d = 0;  // ‖f − Jᵀ K0 d‖∞ / ‖Jᵀ K0 d‖∞, d the adjoint pass's own
+  double d_difference = 0;    // ‖d − d_AD‖∞, m and rad
+};
+AdjointCheck AdjointAgainstJacobian(unsigned seed, double warp_m, double scale) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto random_vector = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  const double a = 0.05;
+  ElementNodes rest = {Eigen::Vector3d(0, 0, warp_m), Eigen::Vector3d(a, 0.1 * a, -warp_m),
+                       Eigen::Vector3d(1.1 * a, 0.9 * a, warp_m),
+                       Eigen::Vector3d(-0.1 * a, 1.05 * a, -warp_m)};
+  for (Eigen::Vector3d& x : rest) x += 0.05 * a * random_vector();
+  const ShellSection section = IsotropicSection(2e9, 0.3, 0.004, 1100);
+  const ElementMatrix k0 = ShellStiffness(rest, section, ShellElementOptions{});
+  const Eigen::Vector3d axis = random_vector().normalized();
+  const Eigen::Matrix3d s = RotationMatrix(std::numbers::pi * std::abs(u(rng)) * axis);
+  const Eigen::Vector3d shift = random_vector();
+  ElementNodes current;
+  std::array<Eigen::Matrix3d, 4> rotations;
+  for (int i = 0; i < 4; ++i) {
+    current[i] = s * (rest[i] + scale * a * random_vector()) + shift;
+    rotations[i] = s * RotationMatrix(scale * random_vector());
+  }
+  const ElementDeformation def = CorotationalDeformation(rest, current, rotations);
+  const ElementForce adjoint = CorotationalElementForce(rest, current, rotations, k0);
+  EXPECT_NEAR(adjoint.energy_J, 0.5 * adjoint.d.dot(k0 * adjoint.d), 1e-14 * adjoint.energy_J);
+  const ElementVector reference = def.jacobian.transpose() * (k0 * def.d);
+  const ElementVector same_d = def.jacobian.transpose() * (k0 * adjoint.d);
+  return {(adjoint.force - reference).lpNorm<Eigen::Infinity>() /
+              reference.lpNorm<Eigen::Infinity>(),
+          (adjoint.force - same_d).lpNorm<Eigen::Infinity>() / same_d.lpNorm<Eigen::Infinity>(),
+          (adjoint.d - def.d).lpNorm<Eigen::Infinity>()};
+}
+
+TEST(Corotational, AdjointForceEqualsTheJacobianForceUnderLargeRigidRotation) {
+  AdjointCheck worst;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    for (double scale : {1e-2, 1e-3, 1e-6}) {
+      const AdjointCheck c = AdjointAgainstJacobian(seed, 0.0, scale);
+      worst.against_same_d = std::max(worst.against_same_d, c.against_same_d);
+      if (scale >= 1e-3) worst.against_ad = std::max(worst.against_ad, c.against_ad);
+      // Both passes compute d by the same formula, but of a rigidly moved element (1 m shift):
+      // its round-off, ~1e-16 m absolute, is ~1e-10 of d at scale 1e-6 (the series branch of
+      // the rotation log), where only the pass through the same d can be held to 1e-12.
+      EXPECT_LT(c.d_difference, 1e-15) << "seed " << seed << ", scale " << scale;
+      EXPECT_LT(c.against_same_d, 1e-12) << "seed " << seed << ", scale " << scale;
+      if (scale >= 1e-3) {
+        EXPECT_LT(c.against_ad, 1e-12) << "seed " << seed << ", scale " << scale;
+      }
+    }
+  }
+  std::printf("  adjoint vs AD force: %.1e (same d %.1e), relative\n", worst.against_ad,
+              worst.against_same_d);
+}
+
+TEST(Corotational, AdjointForceEqualsTheJacobianForceOnAWarpedElement) {
+  for (unsigned seed = 11; seed <= 14; ++seed) {
+    const AdjointCheck c = AdjointAgainstJacobian(seed, 0.004, 1e-2);
+    EXPECT_LT(c.against_ad, 1e-12) << "seed " << seed;
+    EXPECT_LT(c.against_same_d, 1e-12) << "seed " << seed;
+  }
+}
+
+TEST(Corotational, AdjointForceEqualsTheJacobianForceOnTheInflatedQuickTire) {
+  const TireStructure s = BuildTireStructure(
+      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml"));
+  LinearStaticProblem problem;
+  problem.constraints = s.rim_constraints;
+  problem.pressures = s.inflation;
+  const CorotationalModel cr = MakeCorotationalModel(s.model, s.options.assembly);
+  const NonlinearStaticResult inflated = SolveNonlinearStatic(cr, problem, s.options.inflation);
+  const InternalForces adjoint = CorotationalInternalForces(cr, inflated.state, Tangent::kNone);
+  // kInitialStress forms J by forward AD and returns f = Jᵀ K0 d with its tangent.
+  const InternalForces jacobian =
+      CorotationalInternalForces(cr, inflated.state, Tangent::kInitialStress);
+  const double scale = jacobian.force.lpNorm<Eigen::Infinity>();
+  const double difference = (adjoint.force - jacobian.force).lpNorm<Eigen::Infinity>();
+  std::printf("  quick tire: adjoint vs AD force %.1e of max |f|\n", difference / scale);
+  EXPECT_LT(difference, 1e-12 * scale);
+  EXPECT_NEAR(adjoint.strain_energy_J, jacobian.strain_energy_J,
+              1e-12 * jacobian.strain_energy_J);
+  double worst_n = 0, largest_n = 0;
+  for (std::size_t e = 0; e < adjoint.resultants.size(); ++e) {
+    worst_n = std::max(worst_n, (adjoint.resultants[e] - jacobian.resultants[e]).norm());
+    largest_n = std::max(largest_n, jacobian.resultants[e].norm());
+  }
+  EXPECT_LT(worst_n, 1e-12 * largest_n);
 }
 
 TEST(Corotational, StateOfTheWrongSizeIsRejected) {
