@@ -398,8 +398,8 @@ InternalForces CorotationalInternalForces(const CorotationalModel& cr, const She
       forces[slot] = def.jacobian.transpose() * kd;
       energies_J[slot] = 0.5 * def.d.dot(kd);
       result.resultants[slot] = ElementMembraneResultants(rest, section, def.d);
-      tangents[slot] = ElementTangent(rest, current, rotations, k0, def, kd,
-                                      result.resultants[slot], tangent);
+      tangents[slot] =
+          ElementTangent(rest, current, rotations, k0, def, kd, result.resultants[slot], tangent);
     }
   });
 
