@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -87,6 +88,21 @@ ContactSurface BuildContactSurface(const tire::ShellMesh& mesh, double reference
   s.tangential_stiffness_Pa_m = options.tangential_ratio * s.normal_stiffness_Pa_m;
   s.friction = options.friction;
   return s;
+}
+
+PatchGrid ContactPatchGrid(const tire::ShellMesh& mesh, const ContactSurface& contact,
+                           const ContactEvaluation& evaluation) {
+  PatchGrid grid;
+  grid.stations = mesh.circumferential_divisions;
+  grid.meridional = mesh.meridional_nodes;
+  grid.position_m.assign(mesh.nodes_m.size(), Eigen::Vector2d::Zero());
+  grid.gap_m.assign(mesh.nodes_m.size(), std::numeric_limits<double>::max());
+  for (std::size_t k = 0; k < contact.nodes.size(); ++k) {
+    grid.position_m[contact.nodes[k]] = evaluation.nodes[k].point_m.head<2>();
+    grid.gap_m[contact.nodes[k]] = evaluation.nodes[k].gap_m;
+  }
+  for (int r : mesh.rim_nodes) grid.position_m[r] = mesh.nodes_m[r].head<2>();
+  return grid;
 }
 
 ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure::ShellModel& model,

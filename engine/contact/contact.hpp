@@ -56,6 +56,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "contact/patch.hpp"
 #include "pavement/motion.hpp"
 #include "pavement/surface.hpp"
 #include "structure/corotational.hpp"
@@ -148,5 +149,10 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
                                   const pavement::Surface& surface,
                                   const pavement::PavementPose& pose, const ContactHistory& history,
                                   bool with_tangent);
+
+// The patch grid (patch.hpp) of an evaluation: each mesh node's outer point on the pavement plane
+// (pavement frame) and its gap; the beads, which never touch, as far away.
+PatchGrid ContactPatchGrid(const tire::ShellMesh& mesh, const ContactSurface& contact,
+                           const ContactEvaluation& evaluation);
 
 }  // namespace tpn::contact

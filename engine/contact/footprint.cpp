@@ -30,25 +30,6 @@ pavement::PavementPose StaticPose(double height_m) {
   return pavement::PoseAt(still, 0.0);
 }
 
-// The patch grid of an evaluation: each mesh node's outer point on the pavement plane and its
-// gap (beads, which never touch, as far away).
-PatchGrid GridOf(const tire::ShellMesh& mesh, const ContactSurface& contact,
-                 const ContactEvaluation& ev) {
-  PatchGrid grid;
-  grid.stations = mesh.circumferential_divisions;
-  grid.meridional = mesh.meridional_nodes;
-  grid.position_m.assign(mesh.nodes_m.size(), Eigen::Vector2d::Zero());
-  grid.gap_m.assign(mesh.nodes_m.size(), std::numeric_limits<double>::max());
-  for (std::size_t k = 0; k < contact.nodes.size(); ++k) {
-    grid.position_m[contact.nodes[k]] = ev.nodes[k].point_m.head<2>();
-    grid.gap_m[contact.nodes[k]] = ev.nodes[k].gap_m;
-  }
-  for (int r : mesh.rim_nodes) {
-    grid.position_m[r] = mesh.nodes_m[r].head<2>();
-  }
-  return grid;
-}
-
 // Everything the load steps share.
 struct Solver {
   Solver(const structure::TireStructure& t, const pavement::Surface& s, const FootprintOptions& o,
@@ -297,7 +278,7 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
     fp.pavement_height_m = height;
     fp.deflection_m = height - run.first_touch_height_m;
     fp.resultants = e.contact.resultants;
-    fp.patch = TracePatch(GridOf(tire.mesh, run.contact, e.contact));
+    fp.patch = TracePatch(ContactPatchGrid(tire.mesh, run.contact, e.contact));
     for (const NodeContact& n : e.contact.nodes) {
       fp.peak_pressure_Pa = std::max(fp.peak_pressure_Pa, n.pressure_Pa);
       fp.peak_longitudinal_Pa = std::max(fp.peak_longitudinal_Pa, std::abs(n.traction_Pa.x()));

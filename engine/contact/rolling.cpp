@@ -286,6 +286,7 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
     result.effective_radius_estimated = false;
   }
   result.recorded_s = integrator.Time() - result.settle_s;
+  result.last_patch = TracePatch(ContactPatchGrid(tire.mesh, cs, last));
   result.last_contact = std::move(last);
   result.dynamics = integrator.Summary();
   result.total_s = SecondsSince(start);

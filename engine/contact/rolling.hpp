@@ -111,6 +111,7 @@ struct RollingResult {
   double mean_omega_rad_s = 0.0;       // recorded stage
   std::vector<RollingSample> samples;  // recorded stage
   ContactEvaluation last_contact;      // at the end
+  PatchOutline last_patch;             // its interpolated outline (patch.hpp), pavement frame
   structure::ExplicitSummary dynamics;
   double settle_s = 0.0;    // simulated time settled
   double recorded_s = 0.0;  // simulated time recorded

@@ -18,3 +18,10 @@ tpn_add_gtest(NAME validation_footprint
     footprint_test.cpp
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
   LABELS validation)
+
+# The rolling quick tire vs the thesis's Ch 5–6 findings (free rolling, Fx(ω), slip, cornering).
+tpn_add_gtest(NAME validation_rolling
+  SOURCES
+    rolling_test.cpp
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
+  LABELS validation)
