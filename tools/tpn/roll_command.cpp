@@ -245,7 +245,8 @@ int RunRoll(RollArgs args) {
                   {"mean_Fy_N", r.mean_force_N.y()},
                   {"mean_Fz_N", r.mean_force_N.z()},
                   {"mean_Mz_Nm", r.mean_moment_z_Nm},
-                  {"Fz_relative_fluctuation", r.fz_relative_fluctuation}};
+                  {"Fz_relative_fluctuation", r.fz_relative_fluctuation},
+                  {"Fz_fluctuation_per_element_passing", r.fz_smoothed_fluctuation}};
   j["timings_s"] = {{"total", r.total_s},
                     {"internal_force", r.dynamics.internal_force_s},
                     {"contact", r.dynamics.callback_s}};
@@ -254,9 +255,11 @@ int RunRoll(RollArgs args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print(
       "\nmean forces over {:.4f} s: Fx {:.1f} N, Fy {:.1f} N, Fz {:.1f} N, Mz {:.2f} N·m; "
-      "ω {:.3f} rad/s (r_e {:.4f} m)\n",
+      "ω {:.3f} rad/s (r_e {:.4f} m)\nFz range {:.1f} % of its mean ({:.1f} % averaged over each "
+      "element-passing period: the faceted tread's impacts, DESIGN.md §5 (e))\n",
       r.recorded_s, r.mean_force_N.x(), r.mean_force_N.y(), r.mean_force_N.z(), r.mean_moment_z_Nm,
-      r.mean_omega_rad_s, r.effective_radius_m);
+      r.mean_omega_rad_s, r.effective_radius_m, 100 * r.fz_relative_fluctuation,
+      100 * r.fz_smoothed_fluctuation);
   fmt::print(
       "total {:.1f} s; wrote {}/forces.csv, tread_motion.csv, patch.csv, summary.json, "
       "fields/roll.pvd\n",
