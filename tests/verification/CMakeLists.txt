@@ -17,5 +17,5 @@ add_subdirectory(structure)
 tpn_add_gtest(NAME verification_rolling
   SOURCES
     rolling_test.cpp
-  DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt TBB::tbb
   LABELS verification)

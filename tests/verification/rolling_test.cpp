@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
 
 #include "contact/rolling.hpp"
 #include "core/case.hpp"
@@ -101,6 +102,34 @@ TEST(Rolling, SlipAngleGivesALateralForceTowardsTheWheelHeading) {
   // a substantial share of μFz at 3° (Fig 6.7: near the peak above 3.5°), bounded by it.
   EXPECT_LT(r.mean_force_N.y(), -0.1 * setup.load_N);
   EXPECT_GT(r.mean_force_N.y(), -0.7 * r.mean_force_N.z() * 1.05);
+}
+
+TEST(Rolling, FootprintAndRollingDoNotDependOnTheThreadCount) {
+  // The project's rule: 1 vs 2 threads agree to round-off. Assembly sums in element order and
+  // contact runs in node order, so here they agree exactly.
+  auto run = [](int threads) {
+    const oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism,
+                                            threads);
+    RollingOptions o = Options(0.7, 0.05, 0.0);
+    RollingSetup setup;
+    setup.slip_angle_rad = 2.0 * std::numbers::pi / 180;
+    return Roll(QuickTire(), pavement::Surface::Smooth(), setup, o);
+  };
+  const RollingResult one = run(1);
+  const RollingResult two = run(2);
+  const Footprint& f1 = one.footprint.footprints.front();
+  const Footprint& f2 = two.footprint.footprints.front();
+  EXPECT_EQ(f1.patch.area_m2, f2.patch.area_m2);
+  EXPECT_EQ(f1.pavement_height_m, f2.pavement_height_m);
+  ASSERT_EQ(one.samples.size(), two.samples.size());
+  for (std::size_t k = 0; k < one.samples.size(); ++k) {
+    EXPECT_NEAR(one.samples[k].contact.force_N.x(), two.samples[k].contact.force_N.x(),
+                1e-9 * 3000);
+    EXPECT_NEAR(one.samples[k].contact.force_N.y(), two.samples[k].contact.force_N.y(),
+                1e-9 * 3000);
+    EXPECT_NEAR(one.samples[k].contact.force_N.z(), two.samples[k].contact.force_N.z(),
+                1e-9 * 3000);
+  }
 }
 
 }  // namespace

@@ -132,9 +132,8 @@ int RunRoll(RollArgs args) {
              tire.mesh.meridional_nodes, tire.model.quads.size(), tire.model.DofCount());
   std::fflush(stdout);
 
-  // Output sampled during the run: the crown centre line and the field snapshots.
-  io::CreateOutputDirectory(out);
-  io::CreateOutputDirectory(out / "fields");
+  // Output sampled during the run: the crown centre line and the field snapshots. The folders are
+  // made when the first snapshot is written (a run refused before it starts writes nothing).
   const int stations = tire.mesh.circumferential_divisions;
   const int crown = tire.mesh.meridional_nodes / 2;
   std::vector<std::vector<std::string>> motion_rows;
@@ -183,6 +182,7 @@ int RunRoll(RollArgs args) {
       grid.point_vectors.push_back(std::move(u));
       grid.point_vectors.push_back(std::move(v));
       grid.point_vectors.push_back(std::move(a));
+      if (snapshots.empty()) io::CreateOutputDirectory(out / "fields");
       const std::string name = fmt::format("roll_{:04d}.vtu", snapshots.size());
       io::WriteVtu(out / "fields" / name, grid);
       snapshots.push_back({t, std::filesystem::path(name)});
@@ -202,6 +202,7 @@ int RunRoll(RollArgs args) {
     for (const char* q : {"vx", "vz", "ax", "az"})
       motion_header.push_back(fmt::format("{}_{}", q, j));
   }
+  io::CreateOutputDirectory(out / "fields");
   io::WriteFileAtomically(out / "forces.csv", ForcesCsv(r));
   io::WriteFileAtomically(out / "tread_motion.csv", io::FormatCsv(motion_header, motion_rows));
   io::WriteFileAtomically(out / "patch.csv", PatchCsv(r));

@@ -201,6 +201,71 @@ TEST(TpnCli, TemperatureCorrectionShiftsLevelsPerEq22) {
               0.05);
 }
 
+TEST(TpnCli, FootprintWritesTheTableSummaryStressesPicturesAndFields) {
+  Scratch s("footprint_quick");
+  const CommandResult run =
+      Tpn("footprint '" + Source("data/cases/quick_70kmh.toml") + "' --load-N 3000,2000 --out out",
+          s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream in(s.dir() / "out/footprints.csv");
+  std::string header;
+  std::getline(in, header);
+  // The columns the issue names, in its order.
+  EXPECT_EQ(header, "load_N,length_mm,width_mm,area_mm2,peak_kPa,mean_kPa");
+  std::vector<double> loads;
+  for (std::string line; std::getline(in, line);) loads.push_back(std::stod(line));
+  EXPECT_EQ(loads, (std::vector<double>{2000, 3000}));  // ascending
+  std::ifstream summary_in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(summary_in);
+  ASSERT_EQ(summary["footprints"].size(), 2U);
+  EXPECT_NEAR(summary["footprints"][1]["reached_load_N"].get<double>(), 3000.0, 15.0);
+  for (const char* ext : {".csv", ".svg", ".vtu"}) {
+    EXPECT_TRUE(fs::exists(s.dir() / (std::string("out/footprint_2000N") + ext))) << ext;
+  }
+  std::ifstream svg_in(s.dir() / "out/footprint_3000N.svg");
+  const std::string svg((std::istreambuf_iterator<char>(svg_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("vertical stress (kPa)"), std::string::npos);
+}
+
+TEST(TpnCli, FootprintAndRollRejectBadOptionsWithExitTwoAndWriteNothing) {
+  Scratch s("footprint_bad");
+  const std::string quick = "'" + Source("data/cases/quick_70kmh.toml") + "'";
+  const CommandResult load = Tpn("footprint " + quick + " --load-N -5 --out out", s.dir());
+  EXPECT_EQ(load.status, 2);
+  EXPECT_NE(load.err.find("--load-N"), std::string::npos) << load.err;
+  const CommandResult grading =
+      Tpn("footprint " + quick + " --patch-grading 0.95 --out out", s.dir());
+  EXPECT_EQ(grading.status, 2);
+  const CommandResult slip = Tpn("roll " + quick + " --slip-ratio 1.5 --out out", s.dir());
+  EXPECT_EQ(slip.status, 2);
+  EXPECT_NE(slip.err.find("slip_ratio"), std::string::npos) << slip.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+}
+
+TEST(TpnCli, RollWritesForcesTreadMotionSummaryAndTheFieldSeries) {
+  Scratch s("roll_quick");
+  const CommandResult run = Tpn("roll '" + Source("data/cases/quick_70kmh.toml") +
+                                    "' --revolutions 0.1 --settle-revolutions 0 --snapshots 10 "
+                                    "--out out",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream in(s.dir() / "out/forces.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t_s,Fx_N,Fy_N,Fz_N,Mz_Nm,", 0), 0U) << header;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  // 0.1 revolution at 70 km/h ≈ 10.7 ms sampled every 2e-5 s or every step (4.4e-5 s): > 200.
+  EXPECT_GT(rows, 200);
+  std::ifstream summary_in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(summary_in);
+  EXPECT_NEAR(summary["rolling"]["mean_Fz_N"].get<double>(), 3000.0, 300.0);
+  EXPECT_TRUE(fs::exists(s.dir() / "out/tread_motion.csv"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/patch.csv"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/fields/roll.pvd"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/fields/roll_0000.vtu"));
+}
+
 }  // namespace
 
 namespace {
