@@ -10,6 +10,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 #include "pavement/motion.hpp"
 #include "structure/follower_pressure.hpp"
 #include "structure/linear_static.hpp"
@@ -17,12 +18,9 @@
 namespace tpn::contact {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using core::Clock;
+using core::SecondsSince;
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 pavement::PavementPose StaticPose(double height_m) {
   pavement::PavementMotion still;

@@ -9,16 +9,14 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 #include "structure/shell_model.hpp"
 
 namespace tpn::contact {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using core::Clock;
+using core::SecondsSince;
 
 void ThrowIfInvalid(const RollingSetup& setup, const RollingOptions& options,
                     const structure::TireStructure& tire) {

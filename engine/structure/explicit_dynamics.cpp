@@ -494,13 +494,7 @@ void ExplicitIntegrator::Start(const InitialConditions& initial) {
   if (!std::isfinite(kinetic_J + power_W + strain_J + torque0)) {
     Fail(0, 0.0, "the initial velocities, forces or hub torque are not finite");
   }
-  std::swap(v_, v_new_);
-  std::swap(w_, w_new_);
-  std::swap(a_, a_new_);
-  std::swap(alpha_, alpha_new_);
-  std::swap(force_, force_new_);
-  std::swap(pressure_, pressure_new_);
-  std::swap(callback_, callback_new_);
+  CommitNewKinematics();
   hub_.angle_rad = 0.0;
   hub_.angular_velocity_rad_s = omega0;
   hub_.angular_acceleration_rad_s2 = rate0;
@@ -701,6 +695,16 @@ void ExplicitIntegrator::Tally(const ShellState& state, double omega_hub, double
   *power_W = power;
 }
 
+void ExplicitIntegrator::CommitNewKinematics() {
+  std::swap(v_, v_new_);
+  std::swap(w_, w_new_);
+  std::swap(a_, a_new_);
+  std::swap(alpha_, alpha_new_);
+  std::swap(force_, force_new_);
+  std::swap(pressure_, pressure_new_);
+  std::swap(callback_, callback_new_);
+}
+
 void ExplicitIntegrator::Step() {
   const Clock::time_point start = Clock::now();
   const double h = dt_s_;
@@ -771,13 +775,7 @@ void ExplicitIntegrator::Step() {
   }
   // Commit.
   std::swap(state_, trial_);
-  std::swap(v_, v_new_);
-  std::swap(w_, w_new_);
-  std::swap(a_, a_new_);
-  std::swap(alpha_, alpha_new_);
-  std::swap(force_, force_new_);
-  std::swap(pressure_, pressure_new_);
-  std::swap(callback_, callback_new_);
+  CommitNewKinematics();
   energies_.hub_work_J += 0.5 * (hub_.torque_N_m + torque1) * (angle1 - hub_.angle_rad);
   energies_.pressure_work_J += pressure_work;
   energies_.callback_work_J += callback_work;

@@ -297,6 +297,8 @@ class ExplicitIntegrator {
   void SlavedVelocities(const ShellState& state, double omega_rad_s,
                         std::vector<Eigen::Vector3d>* v, std::vector<Eigen::Vector3d>* w) const;
   [[noreturn]] void Fail(int step, double time_s, const std::string& what) const;
+  // The new velocities, accelerations and forces become the current ones (swaps, no copies).
+  void CommitNewKinematics();
 
   const CorotationalModel* cr_;
   const LumpedMass* mass_;

@@ -15,9 +15,12 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 
 namespace tpn::structure {
 namespace {
+
+using core::SecondsSince;
 
 bool Fail(std::string* why, std::string message) {
   if (why != nullptr) *why = std::move(message);
@@ -37,10 +40,6 @@ using ComplexSparse = Eigen::SparseMatrix<Complex>;
 // LU, not SimplicialLDLT (which factors L·D·Lᴴ, i.e. Hermitian): the dynamic stiffness
 // (1 + iη)K − ω²M is complex symmetric, not Hermitian (frequency_response.hpp, DirectPointFrf).
 using ComplexLu = Eigen::SparseLU<ComplexSparse, Eigen::COLAMDOrdering<int>>;
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The union pattern of K and M with both operators' values on it: setFromTriplets sums the
 // duplicates K_ij + i·0 and 0 + i·M_ij exactly, so real(P) = K and imag(P) = M entry for entry,

@@ -7,15 +7,13 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 
 namespace tpn::structure {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using core::Clock;
+using core::SecondsSince;
 
 [[noreturn]] void ThrowInput(std::string key, std::string value, std::string problem,
                              std::string accepted) {

@@ -13,16 +13,14 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 
 namespace tpn::structure {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using core::Clock;
+using core::SecondsSince;
 
 // y = (K − σM)⁻¹ x over a sparse LDLᵀ factor (Eigen SimplicialLDLT, AMD ordering): the operator
 // Spectra's SymGEigsShiftSolver<…, GEigsMode::ShiftInvert> needs (typedef Scalar, rows(), cols(),

@@ -10,17 +10,15 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 #include "structure/follower_pressure.hpp"
 
 namespace tpn::structure {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using core::Clock;
+using core::SecondsSince;
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The residual cannot fall below the round-off of f_int = Jᵀ K0 d: d is formed from positions of
 // size |X|, so its error is ~ε|X| and that of the force ~ε·max K_ii·|X| per DOF. A residual

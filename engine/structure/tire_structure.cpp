@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/timing.hpp"
 #include "structure/follower_pressure.hpp"
 #include "tire/laminate.hpp"
 #include "tire/material.hpp"
@@ -13,12 +14,9 @@
 namespace tpn::structure {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using core::Clock;
+using core::SecondsSince;
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 [[noreturn]] void ThrowInvalid(const std::string& why) {
   core::InputErrorInfo info;
