@@ -119,10 +119,14 @@ struct Solver {
         return e;
       }
       previous_active = active;
+      if (active == 0) {  // nothing touches yet: raise the pavement, nothing to solve
+        *height_m += 0.1 * h;
+        continue;
+      }
       const bool slow = it > 1 && residual > options.refactor_ratio * previous_residual;
       previous_residual = residual;
-      const bool refactor = !factored || slow || active != factored_active ||
-                            slipping != factored_slipping || e.contact.resultants.force_N.z() == 0;
+      const bool refactor =
+          !factored || slow || active != factored_active || slipping != factored_slipping;
       if (refactor) {
         e = Evaluate(*q, *height_m, history, true);
         assembly_s += SecondsSince(t0);
@@ -148,8 +152,6 @@ struct Solver {
         dz = schur > 0.0 ? (load_N - fz + b.dot(a)) / schur : max_dz;
         dz = std::clamp(dz, -max_dz, max_dz);
         dq += dz * c;
-      } else {
-        dz = 0.1 * h;  // nothing touches yet: probe upward
       }
       solve_s += SecondsSince(t0);
       if (options.report_iterations && progress) {
@@ -253,7 +255,27 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
                                surface.Height_m(ev.nodes[k].point_m.x(), ev.nodes[k].point_m.y()));
     run.first_touch_height_m = lowest;
   }
+  // Start of the first load: a membrane tire carries its load at about the inflation pressure
+  // over the flattened patch, which is about half the area the undeformed tire would cut from
+  // the plane (a pressed torus or sphere; e.g. Clark, "Mechanics of Pneumatic Tires", 1981,
+  // ch. 8). The depth δ0 with p·A_cut(δ0)/2 = W is found from the inflated geometry, and Newton
+  // starts at 0.7 δ0 — below the answer, so few nodes start deep inside.
   double height = run.first_touch_height_m;
+  {
+    const ContactEvaluation ev =
+        EvaluateContact(run.contact, tire.model, q, surface, StaticPose(height), {}, false);
+    std::vector<std::pair<double, double>> depth_area;  // height above first touch, area
+    for (std::size_t k = 0; k < ev.nodes.size(); ++k)
+      depth_area.emplace_back(ev.nodes[k].gap_m, run.contact.area_m2[k]);
+    std::sort(depth_area.begin(), depth_area.end());
+    double cut_m2 = 0.0, delta0 = 0.0;
+    for (const auto& [depth, area] : depth_area) {
+      if (0.5 * tire.inflation_Pa * cut_m2 >= loads_N.front()) break;
+      cut_m2 += area;
+      delta0 = depth;
+    }
+    height += 0.7 * delta0;
+  }
   // Every node's stick point starts below where it is on the inflated tire (contact.hpp).
   ContactHistory history =
       EvaluateContact(run.contact, tire.model, q, surface, StaticPose(height), {}, false).history;

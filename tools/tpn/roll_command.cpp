@@ -54,13 +54,15 @@ std::string ForcesCsv(const contact::RollingResult& r) {
          fmt::format("{:.3f}", s.contact.force_N.y()), fmt::format("{:.3f}", s.contact.force_N.z()),
          fmt::format("{:.4f}", s.contact.moment_z_Nm), fmt::format("{:.5f}", s.hub_omega_rad_s),
          fmt::format("{:.4f}", s.hub_torque_N_m), std::to_string(s.contact.nodes_in_contact),
-         std::to_string(s.contact.nodes_slipping), fmt::format("{:.5f}", s.pavement_height_m * 1e3),
+         std::to_string(s.contact.nodes_slipping),
+         fmt::format("{:.1f}", s.contact.area_in_contact_m2 * 1e6),
+         fmt::format("{:.5f}", s.pavement_height_m * 1e3),
          fmt::format("{:.3e}", s.energy_balance)});
   }
-  return io::FormatCsv(
-      {"t_s", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "hub_omega_rad_s", "hub_torque_Nm",
-       "nodes_in_contact", "nodes_slipping", "pavement_height_mm", "energy_balance"},
-      rows);
+  return io::FormatCsv({"t_s", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "hub_omega_rad_s", "hub_torque_Nm",
+                        "nodes_in_contact", "nodes_slipping", "contact_area_mm2",
+                        "pavement_height_mm", "energy_balance"},
+                       rows);
 }
 
 std::string PatchCsv(const contact::RollingResult& r) {
