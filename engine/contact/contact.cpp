@@ -141,9 +141,11 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
     const double g = (p.z() - hs.height_m) * n.z();
     out.gap_m = g;
     if (g >= 0.0) {
+      // The stick point it will land on: the surface point below it (on a sloped texture its
+      // own position would put the descent into the tangential offset).
       h.touching = false;
       h.placed = true;
-      h.anchor_m = p;
+      h.anchor_m = Eigen::Vector3d(p.x(), p.y(), hs.height_m);
       continue;
     }
     // Normal force (penalty, contact.hpp).
@@ -151,7 +153,7 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
     const double normal_N = k_n * (-g);
     // Friction: elastic-stick return map from the accepted stick point.
     const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - n * n.transpose();
-    if (!h.placed) h.anchor_m = p;  // no earlier state: sticks where it is
+    if (!h.placed) h.anchor_m = Eigen::Vector3d(p.x(), p.y(), hs.height_m);  // sticks here
     h.placed = true;
     const Eigen::Vector3d xi_trial = proj * (p - h.anchor_m);
     const double k_t = contact.tangential_stiffness_Pa_m * area;

@@ -103,7 +103,8 @@ enum class NodeState : std::uint8_t { kOpen, kStick, kSlip };
 struct NodeHistory {
   bool touching = false;  // in contact at the last accepted state
   bool placed = false;    // anchor_m is set (false in an empty history)
-  // Stick point a (pavement frame); for an open node, its outer point at the last accepted state.
+  // Stick point a (pavement frame); for an open node, the surface point below its outer point
+  // at the last accepted state.
   Eigen::Vector3d anchor_m = Eigen::Vector3d::Zero();
   double slip_m = 0.0;  // accumulated slip path
 };

@@ -162,8 +162,27 @@ struct Solver {
                         refactor ? ", refactored" : ""));
       }
       if (!dq.allFinite()) break;
-      q->Apply(structure::ExpandFromFree(dq, free));
-      *height_m += dz;
+      // Backtracking on the merit ‖r‖/‖f_p‖ + |F_z − W|/W: stick–slip switches can make the full
+      // step cycle between two active sets (seen on textured surfaces); halving it breaks that.
+      const Eigen::VectorXd dq_all = structure::ExpandFromFree(dq, free);
+      const double merit = residual + std::abs(fz - load_N) / load_N;
+      double step = 1.0;
+      for (int halving = 0; halving < options.max_step_halvings; ++halving) {
+        structure::ShellState trial = *q;
+        trial.Apply(step * dq_all);
+        try {
+          const Iterate t = Evaluate(trial, *height_m + step * dz, history, false);
+          const double trial_merit = structure::RestrictToFree(t.residual, free).norm() /
+                                         structure::RestrictToFree(t.pressure, free).norm() +
+                                     std::abs(t.contact.resultants.force_N.z() - load_N) / load_N;
+          if (std::isfinite(trial_merit) && trial_merit < merit) break;
+        } catch (const core::NumericalError&) {
+          // an element turned inside out: a shorter step
+        }
+        step *= 0.5;
+      }
+      q->Apply(step * dq_all);
+      *height_m += step * dz;
     }
     throw core::NumericalError(fmt::format(
         "footprint: the load step to {:.1f} N did not converge in {} Newton iterations (relative "
@@ -187,6 +206,8 @@ bool FootprintOptions::IsValid(std::string* why) const {
   if (max_iterations < 1)
     return fail(fmt::format("max_iterations = {}: must be ≥ 1", max_iterations));
   if (load_steps < 1) return fail(fmt::format("load_steps = {}: must be ≥ 1", load_steps));
+  if (max_step_halvings < 0)
+    return fail(fmt::format("max_step_halvings = {}: must be ≥ 0", max_step_halvings));
   if (!(refactor_ratio >= 0.0 && refactor_ratio < 1.0))
     return fail(fmt::format("refactor_ratio = {:g}: must be in [0, 1)", refactor_ratio));
   if (!(max_height_step_ratio > 0.0))

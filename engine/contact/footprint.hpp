@@ -11,8 +11,9 @@
 //                                     b = ∂f_c/∂z, β = ∂F_z/∂z,
 // is solved by block elimination with one factorisation of K and two solves: Δq = a + cΔz with
 // Ka = −r, Kc = b, and Δz = (W − F_z + bᵀa)/(β − bᵀc) (β − bᵀK⁻¹b > 0: the contact springs in
-// series with the tire). Before any node touches, β = 0 and z is raised by a fixed probe. |Δz| is
-// capped at FootprintOptions::max_height_step_ratio × the node spacing per iteration (the
+// series with the tire); a step that does not lower the merit ‖r‖/‖f_p‖ + |F_z − W|/W is halved
+// (up to max_step_halvings). Before any node touches, β = 0 and z is raised by a fixed probe. |Δz|
+// is capped at FootprintOptions::max_height_step_ratio × the node spacing per iteration (the
 // linearisation about a small patch overestimates how far to go). The symbolic analysis of K is
 // done once: the contact adds to the node blocks already in K's pattern.
 //
@@ -56,6 +57,9 @@ struct FootprintOptions {
   double refactor_ratio = 0.25;
   // Cap of |Δz| per iteration in node spacings h (contact.hpp). > 0.
   double max_height_step_ratio = 0.5;
+  // Backtracking: a Newton step that does not lower the merit ‖r‖/‖f_p‖ + |F_z − W|/W is halved
+  // up to this many times (the last one taken anyway). ≥ 0; 0 takes full steps.
+  int max_step_halvings = 4;
   // One progress line per Newton iteration and the time split per load (for diagnosis).
   bool report_iterations = false;
 

@@ -9,10 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "contact/footprint.hpp"
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "pavement/motion.hpp"
 #include "pavement/surface.hpp"
+#include "pavement/texture.hpp"
 #include "structure/tire_structure.hpp"
 
 namespace tpn::contact {
@@ -206,6 +208,20 @@ TEST(BuildContactSurface, PenaltyGivesTheStatedPenetrationAtTheReferencePressure
   bad.friction = -1;
   EXPECT_THROW((void)BuildContactSurface(tire.mesh, 190e3, bad), core::InputError);
   EXPECT_THROW((void)BuildContactSurface(tire.mesh, 0.0, options), core::InputError);
+}
+
+TEST(SolveFootprints, ConvergesOnATexturedSurface) {
+  // A sloped texture tilts the normals: stick points must sit on the surface (contact.hpp) and
+  // stick–slip cycling is broken by backtracking (footprint.hpp); this once diverged.
+  const core::Case c =
+      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");
+  const structure::TireStructure tire = structure::BuildTireStructure(c);
+  const pavement::Surface texture = pavement::ReadTextureFile(
+      std::filesystem::path(TPN_SOURCE_DIR) / "data/textures/example_profile.csv");
+  const FootprintRun run = SolveFootprints(tire, texture, {3000.0}, FootprintOptions{});
+  const Footprint& f = run.footprints.front();
+  EXPECT_NEAR(f.load_N, 3000.0, 0.005 * 3000.0);  // load control, the 0.5 %
+  EXPECT_GT(f.patch.area_m2, 0.0);
 }
 
 }  // namespace
