@@ -126,6 +126,7 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
 
   for (int k = 0; k < count; ++k) {
     const int node = contact.nodes[k];
+    const Eigen::Index dof = 6 * static_cast<Eigen::Index>(node);  // first DOF of the node
     const double o = contact.offset_m[k];
     const double area = contact.area_m2[k];
     const Eigen::Vector3d d = state.rotation[node] * contact.normal[k];
@@ -178,8 +179,8 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
     const Eigen::Vector3d f_pav = normal_N * n + t_N;
     const Eigen::Vector3d f = rot * f_pav;  // axle frame
     const Eigen::Vector3d moment = o * d.cross(f);
-    ev.force.segment<3>(6 * node) += f;
-    ev.force.segment<3>(6 * node + 3) += moment;
+    ev.force.segment<3>(dof) += f;
+    ev.force.segment<3>(dof + 3) += moment;
     ContactResultants& res = ev.resultants;
     res.force_N += f;
     res.moment_z_Nm += x_c.x() * f.y() - x_c.y() * f.x();
@@ -204,7 +205,7 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
         if (k6(a, b) != 0.0) ev.stiffness.emplace_back(6 * node + a, 6 * node + b, k6(a, b));
     // Raising the pavement by dz lowers p.z by dz: the normal force grows by k_n n_z dz.
     const Eigen::Vector3d df = rot * (k_n * n.z() * n);
-    ev.force_per_height.segment<6>(6 * node) += g_map.transpose() * df;
+    ev.force_per_height.segment<6>(dof) += g_map.transpose() * df;
     ev.force_z_per_height += df.z();
   }
   return ev;

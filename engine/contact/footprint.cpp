@@ -101,7 +101,8 @@ struct Solver {
     const double h = contact.node_spacing_m;
     const double max_dz = options.max_height_step_ratio * h;
     int previous_active = -1;
-    double last_residual = 0.0, previous_residual = 0.0;
+    double last_residual = 0.0;
+    double previous_residual = 0.0;
     for (int it = 1; it <= options.max_iterations; ++it) {
       Clock::time_point t0 = Clock::now();
       Iterate e = Evaluate(*q, *height_m, history, false);
@@ -270,10 +271,8 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
     const ContactEvaluation ev =
         EvaluateContact(run.contact, tire.model, q, surface, StaticPose(0.0), {}, false);
     double lowest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < ev.nodes.size(); ++k)
-      lowest =
-          std::min(lowest, ev.nodes[k].point_m.z() -
-                               surface.Height_m(ev.nodes[k].point_m.x(), ev.nodes[k].point_m.y()));
+    for (const NodeContact& n : ev.nodes)
+      lowest = std::min(lowest, n.point_m.z() - surface.Height_m(n.point_m.x(), n.point_m.y()));
     run.first_touch_height_m = lowest;
   }
   // Start of the first load: a membrane tire carries its load at about the inflation pressure
@@ -289,7 +288,8 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
     for (std::size_t k = 0; k < ev.nodes.size(); ++k)
       depth_area.emplace_back(ev.nodes[k].gap_m, run.contact.area_m2[k]);
     std::sort(depth_area.begin(), depth_area.end());
-    double cut_m2 = 0.0, delta0 = 0.0;
+    double cut_m2 = 0.0;
+    double delta0 = 0.0;
     for (const auto& [depth, area] : depth_area) {
       if (0.5 * tire.inflation_Pa * cut_m2 >= loads_N.front()) break;
       cut_m2 += area;

@@ -46,8 +46,11 @@ Point Crossing(const PatchGrid& g, int a, int b, int c) {
   // ab].
   const double sc = ab + bc;
   const double d1 = (gb - ga) / ab;
-  const double d2 = ((gc - ga) / sc - d1) / bc;      // g = ga + s·(d1 + (s − ab)·d2)
-  const double q2 = d2, q1 = d1 - ab * d2, q0 = ga;  // g = q0 + q1 s + q2 s²
+  const double d2 = ((gc - ga) / sc - d1) / bc;  // g = ga + s·(d1 + (s − ab)·d2)
+  // g = q0 + q1 s + q2 s²
+  const double q2 = d2;
+  const double q1 = d1 - ab * d2;
+  const double q0 = ga;
   double s = ab * t;
   if (std::abs(q2) > 0.0) {
     const double disc = q1 * q1 - 4.0 * q2 * q0;

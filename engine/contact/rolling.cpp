@@ -232,7 +232,9 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
     report(n, false);
   }
   result.settle_s = integrator.Time();
-  double fz_min = 1e300, fz_max = -1e300, omega_sum = 0.0;
+  double fz_min = 1e300;
+  double fz_max = -1e300;
+  double omega_sum = 0.0;
   for (int n = 1; n <= record_steps; ++n) {
     integrator.Step();
     if (observer) observer(RollingFrame{integrator, cs, last, height_m, true});
@@ -260,13 +262,17 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
     const std::size_t window = std::max<std::size_t>(
         1, static_cast<std::size_t>(std::lround(passing_s / (sample_every * dt))));
     if (result.samples.size() > window) {
-      double lo = 1e300, hi = -1e300, sum = 0.0, mean = 0.0;
+      const auto width = static_cast<double>(window);
+      double lo = 1e300;
+      double hi = -1e300;
+      double sum = 0.0;
+      double mean = 0.0;
       for (std::size_t i = 0; i < result.samples.size(); ++i) {
         sum += result.samples[i].contact.force_N.z();
         if (i >= window) sum -= result.samples[i - window].contact.force_N.z();
         if (i + 1 >= window) {
-          lo = std::min(lo, sum / window);
-          hi = std::max(hi, sum / window);
+          lo = std::min(lo, sum / width);
+          hi = std::max(hi, sum / width);
         }
         mean += result.samples[i].contact.force_N.z();
       }
@@ -274,7 +280,7 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
       result.fz_smoothed_fluctuation = (hi - lo) / mean;
     }
   }
-  const double count = static_cast<double>(result.samples.size());
+  const auto count = static_cast<double>(result.samples.size());
   result.mean_force_N /= count;
   result.mean_moment_z_Nm /= count;
   result.mean_omega_rad_s = omega_sum / count;

@@ -87,7 +87,8 @@ std::string PatchSvg(const structure::TireStructure& tire, const contact::Footpr
   map.value_label = "vertical stress (kPa)";
   const std::size_t nodes = tire.mesh.nodes_m.size();
   std::vector<int> point_of(nodes, -1);
-  std::vector<double> value(nodes, 0.0), gap(nodes, std::numeric_limits<double>::max());
+  std::vector<double> value(nodes, 0.0);
+  std::vector<double> gap(nodes, std::numeric_limits<double>::max());
   std::vector<Eigen::Vector2d> xy(nodes, Eigen::Vector2d::Zero());
   for (std::size_t k = 0; k < f.nodes.size(); ++k) {
     const int n = run.contact.nodes[k];
@@ -115,6 +116,7 @@ std::string PatchSvg(const structure::TireStructure& tire, const contact::Footpr
   }
   for (const auto& loop : f.patch.loops_m) {
     std::vector<std::array<double, 2>> line;
+    line.reserve(loop.size());
     for (const Eigen::Vector2d& p : loop) line.push_back({p.x() * 1e3, p.y() * 1e3});
     map.outlines.push_back(std::move(line));
   }

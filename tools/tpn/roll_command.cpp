@@ -140,7 +140,9 @@ int RunRoll(RollArgs args) {
   const int crown = tire.mesh.meridional_nodes / 2;
   std::vector<std::vector<std::string>> motion_rows;
   std::vector<io::PvdEntry> snapshots;
-  double sample_s = c.run.time_step_s, next_sample_t = 0.0, next_snapshot_t = 0.0;
+  const double sample_s = c.run.time_step_s;
+  double next_sample_t = 0.0;
+  double next_snapshot_t = 0.0;
   double snapshot_s = 0.0;
   const contact::RollingObserver observer = [&](const contact::RollingFrame& f) {
     if (!f.recording) return;
@@ -171,7 +173,9 @@ int RunRoll(RollArgs args) {
       next_snapshot_t += snapshot_s;
       io::VtuGrid grid = ShellGrid(tire.mesh);
       const std::size_t nodes = tire.mesh.nodes_m.size();
-      io::VtuVectorArray u{"displacement_m", {}}, v{"velocity_m_s", {}}, a{"acceleration_m_s2", {}};
+      io::VtuVectorArray u{"displacement_m", {}};
+      io::VtuVectorArray v{"velocity_m_s", {}};
+      io::VtuVectorArray a{"acceleration_m_s2", {}};
       io::VtuScalarArray p{"vertical_stress_kPa", std::vector<double>(nodes, 0.0)};
       for (std::size_t n = 0; n < nodes; ++n) {
         u.values.push_back(ToArray(f.integrator.State().displacement_m[n]));
