@@ -12,15 +12,6 @@
 #include "core/error.hpp"
 
 namespace tpn::contact {
-namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
-}  // namespace
 
 bool ContactOptions::IsValid(std::string* why) const {
   auto fail = [why](std::string message) {
@@ -198,7 +189,7 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
     }
     const Eigen::Matrix3d k3 = rot * k_pav * rot.transpose();  // axle frame
     Eigen::Matrix<double, 3, 6> g_map;
-    g_map << Eigen::Matrix3d::Identity(), -o * Skew(d);
+    g_map << Eigen::Matrix3d::Identity(), -o * structure::CrossProductMatrix(d);
     const Eigen::Matrix<double, 6, 6> k6 = g_map.transpose() * k3 * g_map;
     for (int a = 0; a < 6; ++a)
       for (int b = 0; b < 6; ++b)

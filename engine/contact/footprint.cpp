@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 #include <Eigen/SparseCholesky>
@@ -57,22 +58,24 @@ struct Solver {
     Eigen::VectorXd residual;
   };
 
-  Iterate Evaluate(const structure::ShellState& q, double height_m, const ContactHistory& history,
-                   bool tangent) const {
+  // Forces at (q, z); the contact with its stiffness and height derivative (cheap), the shell
+  // without its tangent (Factorize adds it when a factorisation is due).
+  Iterate Evaluate(const structure::ShellState& q, double height_m,
+                   const ContactHistory& history) const {
     Iterate it;
-    it.internal = structure::CorotationalInternalForces(
-        cr, q, tangent ? structure::Tangent::kInitialStress : structure::Tangent::kNone);
+    it.internal = structure::CorotationalInternalForces(cr, q, structure::Tangent::kNone);
     it.pressure =
         structure::AssembleFollowerPressure(tire.model, q.Positions(tire.model), tire.inflation);
     it.contact =
-        EvaluateContact(contact, tire.model, q, surface, StaticPose(height_m), history, tangent);
+        EvaluateContact(contact, tire.model, q, surface, StaticPose(height_m), history, true);
     it.residual = it.internal.force - it.pressure - it.contact.force;
     return it;
   }
 
   // Factorises K = K_t − L + K_c at the iterate (footprint.hpp); false if singular.
   bool Factorize(const structure::ShellState& q, const Iterate& e) {
-    SparseMatrix k = e.internal.tangent;
+    SparseMatrix k =
+        structure::CorotationalInternalForces(cr, q, structure::Tangent::kInitialStress).tangent;
     k -= structure::AssemblePressureLoadStiffness(tire.model, q.Positions(tire.model),
                                                   tire.inflation);
     SparseMatrix kc(k.rows(), k.cols());
@@ -103,9 +106,11 @@ struct Solver {
     int previous_active = -1;
     double last_residual = 0.0;
     double previous_residual = 0.0;
+    std::optional<Iterate> accepted;  // the line search's evaluation of the point it took
     for (int it = 1; it <= options.max_iterations; ++it) {
       Clock::time_point t0 = Clock::now();
-      Iterate e = Evaluate(*q, *height_m, history, false);
+      Iterate e = accepted ? std::move(*accepted) : Evaluate(*q, *height_m, history);
+      accepted.reset();
       const Eigen::VectorXd r_free = structure::RestrictToFree(e.residual, free);
       const double reference = structure::RestrictToFree(e.pressure, free).norm();
       const double residual = r_free.norm() / reference;
@@ -128,17 +133,11 @@ struct Solver {
       previous_residual = residual;
       const bool refactor =
           !factored || slow || active != factored_active || slipping != factored_slipping;
+      assembly_s += SecondsSince(t0);
       if (refactor) {
-        e = Evaluate(*q, *height_m, history, true);
-        assembly_s += SecondsSince(t0);
         if (!Factorize(*q, e)) break;
         factored_active = active;
         factored_slipping = slipping;
-      } else {
-        assembly_s += SecondsSince(t0);
-        // The height derivative of the contact force at this iterate (cheap: contact only).
-        e.contact =
-            EvaluateContact(contact, tire.model, *q, surface, StaticPose(*height_m), history, true);
       }
       t0 = Clock::now();
       const Eigen::VectorXd a = ldlt.solve(-r_free);
@@ -172,11 +171,14 @@ struct Solver {
         structure::ShellState trial = *q;
         trial.Apply(step * dq_all);
         try {
-          const Iterate t = Evaluate(trial, *height_m + step * dz, history, false);
+          Iterate t = Evaluate(trial, *height_m + step * dz, history);
           const double trial_merit = structure::RestrictToFree(t.residual, free).norm() /
                                          structure::RestrictToFree(t.pressure, free).norm() +
                                      std::abs(t.contact.resultants.force_N.z() - load_N) / load_N;
-          if (std::isfinite(trial_merit) && trial_merit < merit) break;
+          if (std::isfinite(trial_merit) && trial_merit < merit) {
+            accepted = std::move(t);  // the next iteration starts from this evaluation
+            break;
+          }
         } catch (const core::NumericalError&) {
           // an element turned inside out: a shorter step
         }
@@ -281,6 +283,7 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
   // ch. 8). The depth δ0 with p·A_cut(δ0)/2 = W is found from the inflated geometry, and Newton
   // starts at 0.7 δ0 — below the answer, so few nodes start deep inside.
   double height = run.first_touch_height_m;
+  ContactHistory history;
   {
     const ContactEvaluation ev =
         EvaluateContact(run.contact, tire.model, q, surface, StaticPose(height), {}, false);
@@ -296,10 +299,10 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
       delta0 = depth;
     }
     height += 0.7 * delta0;
+    // Every node's stick point starts on the surface below where it is on the inflated tire
+    // (contact.hpp; the same at any pavement height).
+    history = ev.history;
   }
-  // Every node's stick point starts below where it is on the inflated tire (contact.hpp).
-  ContactHistory history =
-      EvaluateContact(run.contact, tire.model, q, surface, StaticPose(height), {}, false).history;
   double previous_load = 0.0;
 
   // 3. Each load from the previous one in load_steps increments.

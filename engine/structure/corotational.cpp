@@ -184,6 +184,12 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& rotation) {
   return aa.angle() * aa.axis();
 }
 
+Eigen::Matrix3d CrossProductMatrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
 Eigen::Matrix3d RotationMatrix(const Eigen::Vector3d& rotation_vector) {
   const double angle = rotation_vector.norm();
   if (angle == 0.0) return Eigen::Matrix3d::Identity();

@@ -109,6 +109,9 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& rotation);
 // exp([θ]×) by Rodrigues' formula.
 Eigen::Matrix3d RotationMatrix(const Eigen::Vector3d& rotation_vector);
 
+// The cross-product matrix [v]×, [v]× w = v × w.
+Eigen::Matrix3d CrossProductMatrix(const Eigen::Vector3d& v);
+
 // The per-element data the co-rotational form reuses at every evaluation: K0 = ShellStiffness of
 // the rest geometry, and the membrane resultants N = ElementMembraneResultants(X, section, d) as
 // the 3 × 24 matrix of that linear map (its columns are the resultants of the unit vectors).

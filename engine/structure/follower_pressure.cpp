@@ -9,15 +9,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "structure/corotational.hpp"
 
 namespace tpn::structure {
 namespace {
-
-Eigen::Matrix3d Cross(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v(2), v(1), v(2), 0, -v(0), -v(1), v(0), 0;
-  return m;
-}
 
 // Bilinear shape functions on [−1, 1]² (node order of ElementNodes) and their ξ, η derivatives.
 struct Bilinear {
@@ -98,7 +93,7 @@ Eigen::Matrix<double, 12, 12> FollowerPressureStiffness(const ElementNodes& x, d
       const Bilinear b = BilinearAt(xi, eta);
       const auto [x_xi, x_eta] = Tangents(b, x);
       // δ(x,ξ × x,η) = δx,ξ × x,η + x,ξ × δx,η = −[x,η]× δx,ξ + [x,ξ]× δx,η.
-      const Eigen::Matrix3d cxi = Cross(x_xi), ceta = Cross(x_eta);
+      const Eigen::Matrix3d cxi = CrossProductMatrix(x_xi), ceta = CrossProductMatrix(x_eta);
       for (int a = 0; a < 4; ++a) {
         for (int c = 0; c < 4; ++c) {
           k.block<3, 3>(3 * a, 3 * c) += pressure_Pa * b.n(a) * (cxi * b.deta(c) - ceta * b.dxi(c));

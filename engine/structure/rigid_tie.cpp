@@ -1,5 +1,7 @@
 #include "structure/rigid_tie.hpp"
 
+#include "structure/corotational.hpp"
+
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -70,13 +72,6 @@ void CheckSize(const char* what, Eigen::Index size, Eigen::Index expected) {
   }
 }
 
-// Skew matrix of a: [a]× b = a × b.
-Eigen::Matrix3d Skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return s;
-}
-
 }  // namespace
 
 int TieTransformation::ReducedDof(int full_dof) const {
@@ -113,7 +108,7 @@ TieTransformation BuildTieTransformation(int dofs, const std::vector<Eigen::Vect
     for (int c = 0; c < kDofsPerNode; ++c)
       triplets.emplace_back(GlobalDof(n, c), GlobalDof(own, c), 1.0);
     if (r < 0) continue;
-    const Eigen::Matrix3d minus_skew = -Skew(positions_m[At(n)] - positions_m[At(r)]);
+    const Eigen::Matrix3d minus_skew = -CrossProductMatrix(positions_m[At(n)] - positions_m[At(r)]);
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         if (minus_skew(i, j) != 0.0)
