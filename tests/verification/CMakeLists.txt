@@ -19,3 +19,4 @@ tpn_add_gtest(NAME verification_rolling
     rolling_test.cpp
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt TBB::tbb
   LABELS verification)
+add_subdirectory(fluid)

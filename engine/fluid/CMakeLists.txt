@@ -1,0 +1,11 @@
+# tpn::fluid — slightly compressible LES of the air around the tire (Eq 4.8–4.13): a stretched
+# Cartesian grid, fourth-order central differences with a sixth-order filter, low-storage
+# Runge–Kutta, moving no-slip pavement wall, sponge exterior, ghost-cell immersed boundary.
+tpn_add_module(NAME fluid
+  SOURCES
+    grid.cpp
+    les.cpp
+    solver.cpp
+    verification.cpp
+  DEPS tpn::core Eigen3::Eigen TBB::tbb
+  PRIVATE_DEPS fmt::fmt)

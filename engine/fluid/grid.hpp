@@ -1,0 +1,80 @@
+// The air's grid: a tensor product of three stretched axes (cell faces per axis), cell-centred
+// unknowns, kGhost layers of ghost cells on every side for the nine-point derivative and filter
+// stencils.
+//
+// Why a stretched Cartesian grid instead of the thesis's ALE tetrahedra (§4.5): the tire moves
+// through the grid as an immersed boundary, so no cell is ever compressed by the tread entering
+// the contact wedge (the failure of Figs 4.7–4.9 that forced the thesis to restart); stencils are
+// uniform in index space, so the kernels vectorise; and the fourth-order differences act on the
+// computational coordinate ξ with the metric dξ/dx of each axis (x(ξ) smooth when neighbouring
+// cells differ by ≤ 20 %). The price: refinement is per axis (a fine slab crosses the whole
+// grid), which costs cells compared with an octree; the adaptation (engine/remesh) chooses the
+// slabs from the Eq 4.21 criterion.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tpn::fluid {
+
+inline constexpr int kGhost = 4;  // the half-width of the nine-point stencils
+
+// One axis: n cells between n + 1 strictly increasing faces. Padded arrays cover cells
+// −kGhost … n + kGhost − 1; ghost centres are mirrored across the end faces, or wrapped for a
+// periodic axis.
+struct Axis {
+  std::vector<double> faces_m;
+  bool periodic = false;
+
+  // Derived by MakeAxis, padded (index i + kGhost for cell i):
+  std::vector<double> centres_m;
+  std::vector<double> widths_m;
+  std::vector<double> inverse_metric;  // dξ/dx at the centre, x_ξ by the fourth-order stencil
+  std::vector<double> inverse_central_width;  // 1/(x_{i+1} − x_{i−1}) for the second-order stencil
+
+  [[nodiscard]] int Cells() const { return static_cast<int>(faces_m.size()) - 1; }
+  [[nodiscard]] double Lower_m() const { return faces_m.front(); }
+  [[nodiscard]] double Upper_m() const { return faces_m.back(); }
+  [[nodiscard]] double Centre_m(int i) const {
+    return centres_m[static_cast<std::size_t>(i + kGhost)];
+  }
+  [[nodiscard]] double Width_m(int i) const {
+    return widths_m[static_cast<std::size_t>(i + kGhost)];
+  }
+  // The cell that contains x (clamped to 0 … n − 1) and the cell whose centre is the last one
+  // ≤ x (−kGhost … n + kGhost − 2), for interpolation.
+  [[nodiscard]] int CellOf(double x_m) const;
+  [[nodiscard]] int CentreBelow(double x_m) const;
+};
+
+// Throws core::InputError if the faces are fewer than 2 or not strictly increasing, or a
+// periodic axis has fewer than kGhost cells.
+Axis MakeAxis(std::vector<double> faces_m, bool periodic = false);
+Axis UniformAxis(double lower_m, double upper_m, int cells, bool periodic = false);
+
+struct Grid {
+  std::array<Axis, 3> axes;
+
+  [[nodiscard]] int Cells(int axis) const { return axes[static_cast<std::size_t>(axis)].Cells(); }
+  [[nodiscard]] std::int64_t CellCount() const;
+  // Padded sizes and strides: point (i, j, k), each from −kGhost, is at
+  // (i + g) + stride[1]·(j + g) + stride[2]·(k + g).
+  [[nodiscard]] int Padded(int axis) const { return Cells(axis) + 2 * kGhost; }
+  [[nodiscard]] std::array<std::ptrdiff_t, 3> Strides() const;
+  [[nodiscard]] std::size_t PaddedSize() const;
+  [[nodiscard]] std::size_t Index(int i, int j, int k) const {
+    const auto s = Strides();
+    return static_cast<std::size_t>((i + kGhost) + s[1] * (j + kGhost) + s[2] * (k + kGhost));
+  }
+  [[nodiscard]] double Volume_m3(int i, int j, int k) const {
+    return axes[0].Width_m(i) * axes[1].Width_m(j) * axes[2].Width_m(k);
+  }
+  [[nodiscard]] double MinSpacing_m() const;
+  [[nodiscard]] double MaxSpacing_m() const;
+};
+
+Grid MakeGrid(Axis x, Axis y, Axis z);
+
+}  // namespace tpn::fluid

@@ -1,0 +1,184 @@
+// The air solver: slightly compressible Navier–Stokes LES on the stretched Cartesian grid.
+//
+// Equations (Eq 4.8–4.9 on fixed cells, W = 0): for the conservative variables ρ and ρU,
+//   ∂ρ/∂t + ∇·(ρU) = ρ0 q                         (q: volume source, s⁻¹, e.g. a monopole)
+//   ∂(ρU)/∂t + ∇·(ρUU + pI − τ) = −σ_s (ρU − ρ0 U_∞)   (σ_s > 0 only in the sponge layers)
+// with the barotropic law of the thesis, ρ = ρ0(1 + p/κ) (so c² = κ/ρ0, Table 4.2), the stress
+// τ = 2μe − ⅔μ(∇·U)I (Eq 4.10–4.11 with Stokes' λ1 = −⅔μ) and μ = ρ0ν + μ_t (Eq 4.12, μ_t of
+// Eq 4.13, les.hpp). The sponge relaxes ρ the same way.
+//
+// Discretisation: eighth-order central differences of the inviscid fluxes in ξ (times dξ/dx),
+// the viscous stress from fourth-order velocity gradients and a second-order divergence (the
+// viscous terms matter little for acoustics at Re_h ~ 10⁴ and this keeps the stencil within the
+// ghost layers), an eighth-order explicit filter of the conservative variables after each step
+// (it removes the odd–even modes central differences cannot see; its error is O(h⁸) per step),
+// and the 4th-order five-stage low-storage Runge–Kutta of Carpenter & Kennedy (1994). All three
+// directions are filtered at once from the same field, so the ghosts are consistent.
+//
+// Waves: at 10 cells per wavelength (kh = 0.63) the scheme's phase-speed error is 2·10⁻⁵ and the
+// filter and RK dissipation are below 10⁻⁵ per step — the λ/10 rule the thesis applies (§4.5).
+// The scheme's design order is 4 (eighth order in space, fourth in time at a fixed Courant
+// number; the verification asserts the observed order against 4).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fluid/grid.hpp"
+
+namespace tpn::fluid {
+
+// Air properties in the solver's own terms (Table 4.2 defaults).
+struct AirModel {
+  double density_kg_m3 = 1.205;               // ρ0
+  double bulk_modulus_Pa = 142000.0;          // κ
+  double kinematic_viscosity_m2_s = 1.51e-5;  // ν, μ0 = ρ0 ν
+  double smagorinsky_constant = 0.10;         // C of Eq 4.13; 0 switches the sub-grid model off
+  [[nodiscard]] double SoundSpeed_m_s() const;
+};
+
+enum class BoundaryKind {
+  kOpen,      // zero normal gradient of every variable (the thesis's hood boundary Γ_H); put a
+              // sponge in front of it to absorb outgoing waves
+  kWall,      // no-slip wall moving tangentially with wall_velocity (the pavement Γ_P)
+  kSlip,      // symmetry plane: zero normal velocity, zero normal gradient of the rest
+  kPeriodic,  // both faces of the axis; the axis must be made periodic
+};
+
+// Face ids: 0 = −x, 1 = +x, 2 = −y, 3 = +y, 4 = −z, 5 = +z.
+struct FaceBoundary {
+  BoundaryKind kind = BoundaryKind::kOpen;
+  // kWall: the wall's velocity at a point of the face (the pavement moves at −V along x, or
+  // rotates about O′ when cornering). Empty = at rest.
+  std::function<Eigen::Vector3d(const Eigen::Vector3d& point_m)> wall_velocity;
+  // Sponge layer inside the domain along this face: thickness (0 = none) and peak relaxation
+  // rate σ_max at the face; σ rises as (d/L)² from the inner edge. 0 = automatic: 5·c/L.
+  double sponge_thickness_m = 0.0;
+  double sponge_rate_1_s = 0.0;
+};
+
+// A compact volume source (monopole): q(x, t) = Q(t)·G(x) with G a Gaussian of the given width,
+// normalised on the grid so that Σ G·V = 1, hence ∫q dV = Q exactly.
+struct VolumeSource {
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double width_m = 0.01;                    // G ∝ exp(−r²/(2 w²))
+  std::function<double(double)> flow_m3_s;  // Q(t)
+};
+
+struct SolverOptions {
+  AirModel air;
+  std::array<FaceBoundary, 6> faces;
+  // Velocity of the undisturbed air, the sponges' target. Zero: air at rest in the axle frame,
+  // as under the CPX hood (thesis §4.2: "a zero speed is given to the air").
+  Eigen::Vector3d ambient_velocity_m_s = Eigen::Vector3d::Zero();
+  // Courant number of the step: dt·Σ_d (|u_d| + c)/h_d. The scheme's stability limit is about
+  // 2.0 (the RK's imaginary-axis bound 3.34 over the stencil's peak wavenumber 1.67); 1.0 keeps
+  // the time error of waves negligible.
+  double courant = 1.0;
+  // Filter strength σ ∈ [0, 0.5]: the grid-scale (odd–even) mode is reduced by the factor 1 − σ
+  // per step and direction, a wave at 10 cells per wavelength by σ·sin⁸(π/10) = 4·10⁻⁶.
+  double filter_strength = 0.05;
+  bool viscous = true;  // false: Euler equations (verification of the acoustics)
+
+  bool IsValid(std::string* why) const;
+};
+
+// Per-cell flags for the immersed body: fluid cells are solved, ghost cells (solid cells within
+// kGhost of a fluid cell) get values from the boundary condition, solid cells are idle.
+enum class CellKind : std::uint8_t { kFluid = 0, kGhost = 1, kSolid = 2 };
+
+// The conservative variables on the padded grid.
+struct FlowState {
+  std::vector<double> density_kg_m3;
+  std::array<std::vector<double>, 3> momentum_kg_m2_s;
+  void Resize(std::size_t n);
+};
+
+// Totals and extremes of a state over the fluid cells (plain data for logs and tests).
+struct FlowDiagnostics {
+  double mass_kg = 0;
+  std::array<double, 3> momentum_kg_m_s{};
+  double kinetic_energy_J = 0;
+  double max_speed_m_s = 0;
+  double max_abs_pressure_Pa = 0;
+  bool finite = true;
+};
+
+class Solver {
+ public:
+  // Throws core::InputError for invalid options or boundaries that do not match the axes
+  // (kPeriodic on one face only, or on an axis that is not periodic).
+  Solver(Grid grid, SolverOptions options);
+
+  // Sets the state from pressure and velocity at each cell centre (ghosts follow).
+  void SetState(const std::function<void(const Eigen::Vector3d& x_m, double* pressure_Pa,
+                                         Eigen::Vector3d* velocity_m_s)>& init);
+  void SetUniform(double pressure_Pa, const Eigen::Vector3d& velocity_m_s);
+
+  void AddSource(VolumeSource source);
+
+  // The largest step the Courant number allows for the current state (and the viscous bound).
+  [[nodiscard]] double StableStep() const;
+  // One Runge–Kutta step of dt, then the filter. Throws core::NumericalError (naming the time,
+  // the cell and the quantity) if the state becomes non-finite; the previous state is kept.
+  void Step(double dt);
+
+  [[nodiscard]] double Time_s() const { return time_s_; }
+  void SetTime(double t) { time_s_ = t; }
+  [[nodiscard]] const Grid& grid() const { return grid_; }
+  [[nodiscard]] const SolverOptions& options() const { return options_; }
+  [[nodiscard]] const FlowState& state() const { return q_; }
+  [[nodiscard]] FlowState& mutable_state() { return q_; }
+  [[nodiscard]] std::vector<CellKind>& cell_kinds() { return kind_; }
+  [[nodiscard]] const std::vector<CellKind>& cell_kinds() const { return kind_; }
+
+  // Pressure (ρ − ρ0)κ/ρ0 and velocity at cell (i, j, k) (ghosts included).
+  [[nodiscard]] double Pressure_Pa(std::size_t index) const;
+  [[nodiscard]] Eigen::Vector3d Velocity_m_s(std::size_t index) const;
+  // Trilinear interpolation between cell centres (clamped to the padded grid).
+  [[nodiscard]] double InterpolatePressure_Pa(const Eigen::Vector3d& x_m) const;
+  [[nodiscard]] Eigen::Vector3d InterpolateVelocity_m_s(const Eigen::Vector3d& x_m) const;
+
+  [[nodiscard]] FlowDiagnostics Diagnostics() const;
+
+  // Called after the domain boundaries are applied, before every right-hand side and the
+  // filter: the immersed body fills its ghost cells here. Set by the body (immersed.hpp).
+  using GhostFill = std::function<void(Solver&, FlowState&, double time_s)>;
+  void SetGhostFill(GhostFill fill) { ghost_fill_ = std::move(fill); }
+  // Distance to the nearest wall per padded cell (pavement and immersed body), used by the
+  // near-wall limit of the Smagorinsky length; the body lowers it near itself.
+  void SetWallDistance(std::vector<double> distance_m);
+  [[nodiscard]] const std::vector<double>& wall_distance() const { return wall_distance_m_; }
+
+  // Applies the domain boundaries and the body's ghost fill to q (public for the body and tests).
+  void FillGhosts(FlowState& q, double time_s);
+
+ private:
+  void ComputeRhs(FlowState& q, double time_s, FlowState& rhs);
+  void ApplyFilter(FlowState& q);
+  void FillFace(FlowState& q, int face) const;
+  void UpdateMixingLength();
+
+  Grid grid_;
+  SolverOptions options_;
+  FlowState q_, dq_, rhs_, scratch_, last_good_;
+  std::vector<CellKind> kind_;
+  std::vector<double> sponge_rate_1_s_;  // per padded cell
+  std::vector<double> wall_distance_m_;
+  std::vector<double> mixing_length2_m2_;
+  std::array<std::vector<Eigen::Vector3d>, 6> wall_velocity_;  // per face point, kWall faces
+  std::vector<VolumeSource> sources_;
+  std::vector<std::vector<std::pair<std::size_t, double>>> source_weights_;  // G per cell
+  // Work arrays: primitive variables and the viscous stress (xx, yy, zz, xy, xz, yz).
+  std::array<std::vector<double>, 3> velocity_;
+  std::vector<double> pressure_;
+  std::array<std::vector<double>, 6> stress_;
+  GhostFill ghost_fill_;
+  double time_s_ = 0.0;
+};
+
+}  // namespace tpn::fluid

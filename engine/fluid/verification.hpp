@@ -1,0 +1,78 @@
+// The air solver's verification cases against analytic acoustics (tests/verification and
+// `tpn verify acoustics` run the same functions): Tam's Gaussian pulse with its convergence
+// order, the low-Reynolds Taylor–Green vortex. Each returns the computed figure, the analytic
+// one and the run statistics; the caller compares at its tolerance.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fluid/solver.hpp"
+
+namespace tpn::fluid {
+
+// Tam & Webb's 3-D Gaussian pulse p(r, 0) = A e^{−α r²}, U = 0, α = ln 2/b² (DESIGN.md §6):
+// p(r, t) = (A/2r)[(r − ct) e^{−α(r−ct)²} + (r + ct) e^{−α(r+ct)²}] (and its limit at r = 0).
+double TamPulsePressure_Pa(double amplitude_Pa, double half_width_m, double sound_speed_m_s,
+                           double r_m, double t_s);
+// The pulse's characteristic wavelength 2π/√(2α): r·p travels as (r − ct)e^{−α(r−ct)²}, whose
+// spectrum k·e^{−k²/4α} peaks at k = √(2α). "10 cells per wavelength" means h = this/10.
+double TamPulseWavelength_m(double half_width_m);
+
+struct PulseCase {
+  double half_width_m = 0.03;  // b
+  double travel_m = 0.3;       // distance the peak travels before the comparison (the issue)
+  double amplitude_Pa = 1.0;
+  double cells_per_wavelength = 10.0;
+  AirModel air;  // Table 4.2
+  double courant = SolverOptions{}.courant;
+  double filter_strength = SolverOptions{}.filter_strength;
+};
+
+struct PulseResult {
+  double cells_per_wavelength = 0;
+  double spacing_m = 0;
+  std::int64_t cells = 0;
+  int steps = 0;
+  double time_s = 0;
+  double peak_computed_Pa = 0;  // max over the cells of p at the final time
+  double peak_analytic_Pa = 0;  // the same over the analytic values at the cell centres
+  double peak_error = 0;        // relative
+  double l2_error = 0;  // ‖p − p_exact‖₂/‖p_exact‖₂ over the cells at the final time
+  double seconds = 0;   // wall clock
+};
+
+// The pulse on one octant with slip planes through its centre (exact by symmetry) and open
+// faces beyond the reach of the wave at the final time.
+PulseResult RunTamPulse(const PulseCase& c);
+
+// The pulse at several resolutions and the observed order log(e_i/e_{i+1})/log(h_i/h_{i+1}) of
+// the L2 error between the last two.
+struct PulseConvergence {
+  std::vector<PulseResult> levels;
+  double observed_order = 0;
+};
+PulseConvergence RunTamPulseConvergence(PulseCase c,
+                                        const std::vector<double>& cells_per_wavelength);
+
+// The 2-D Taylor–Green vortex u = U sin(x/L) cos(y/L), v = −U cos(x/L) sin(y/L) in a periodic
+// box, at Re = UL/ν and Mach U/c small: the kinetic energy decays as e^{−4νt/L²} (an exact
+// solution of the incompressible equations). The case is dimensionless in SI clothes (L = 1 m).
+struct TaylorGreenCase {
+  double reynolds = 10.0;
+  double mach = 0.05;
+  int cells = 32;              // per 2πL in x and y (4 cells in z)
+  double decay_e_folds = 1.0;  // run until the analytic energy has fallen by e^{−this}
+  double smagorinsky_constant = 0.10;
+};
+
+struct TaylorGreenResult {
+  double energy_ratio_computed = 0;  // E(t)/E(0)
+  double energy_ratio_analytic = 0;
+  double relative_error = 0;
+  int steps = 0;
+  double seconds = 0;
+};
+TaylorGreenResult RunTaylorGreen(const TaylorGreenCase& c);
+
+}  // namespace tpn::fluid

@@ -1,0 +1,98 @@
+// Pieces of the air solver: steady states it must keep exactly, the boundary ghosts,
+// conservation in a closed box, the sponge, fault handling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fluid/solver.hpp"
+
+namespace tpn::fluid {
+namespace {
+
+Grid Box(int n, bool periodic = false) {
+  return MakeGrid(UniformAxis(0, 0.1, n, periodic), UniformAxis(0, 0.1, n, periodic),
+                  UniformAxis(0, 0.1, n, periodic));
+}
+
+TEST(Solver, UniformFlowStaysUniform) {
+  // A uniform flow is an exact solution of the discrete equations (all differences vanish).
+  SolverOptions o;
+  for (auto& f : o.faces) f.kind = BoundaryKind::kPeriodic;
+  o.ambient_velocity_m_s = Eigen::Vector3d(20.0, -3.0, 1.0);
+  Solver s(Box(8, true), o);
+  for (int n = 0; n < 5; ++n) s.Step(0.5 * s.StableStep());
+  const auto d = s.Diagnostics();
+  EXPECT_NEAR(d.max_speed_m_s, std::sqrt(410.0), 1e-9);
+  EXPECT_LT(d.max_abs_pressure_Pa, 1e-8);
+}
+
+TEST(Solver, PeriodicBoxConservesMassAndMomentumToRoundOff) {
+  // Conservative central differences telescope on a periodic grid; the filter of a conservative
+  // variable also sums to zero. A random-ish smooth disturbance must keep Σρ V and Σρu V.
+  SolverOptions o;
+  for (auto& f : o.faces) f.kind = BoundaryKind::kPeriodic;
+  Solver s(Box(12, true), o);
+  s.SetState([](const Eigen::Vector3d& x, double* p, Eigen::Vector3d* u) {
+    *p = 50.0 * std::sin(60 * x[0]) * std::cos(60 * x[1] + 1);
+    *u = Eigen::Vector3d(std::sin(60 * x[2]), 0.5 * std::cos(60 * x[0]), 0.0);
+  });
+  const auto d0 = s.Diagnostics();
+  for (int n = 0; n < 20; ++n) s.Step(s.StableStep());
+  const auto d1 = s.Diagnostics();
+  EXPECT_NEAR(d1.mass_kg, d0.mass_kg, 1e-13 * d0.mass_kg);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(d1.momentum_kg_m_s[static_cast<std::size_t>(c)],
+                d0.momentum_kg_m_s[static_cast<std::size_t>(c)], 1e-14 * d0.mass_kg);
+}
+
+TEST(Solver, MovingWallGhostsAverageToTheWallVelocity) {
+  // No slip: the ghost and its mirror average to the wall velocity; density mirrors.
+  SolverOptions o;
+  o.faces[4].kind = BoundaryKind::kWall;
+  o.faces[4].wall_velocity = [](const Eigen::Vector3d&) { return Eigen::Vector3d(-19.4, 0, 5); };
+  Solver s(Box(6), o);
+  s.SetUniform(10.0, Eigen::Vector3d(1.0, 2.0, 0.0));
+  const Grid& g = s.grid();
+  for (int m = 0; m < kGhost; ++m) {
+    const auto ghost = g.Index(2, 3, -1 - m);
+    const auto mirror = g.Index(2, 3, m);
+    const Eigen::Vector3d avg = 0.5 * (s.Velocity_m_s(ghost) + s.Velocity_m_s(mirror));
+    EXPECT_NEAR(avg[0], -19.4, 1e-12);
+    EXPECT_NEAR(avg[1], 0.0, 1e-12);
+    EXPECT_NEAR(avg[2], 0.0, 1e-12);  // the wall's normal velocity is dropped
+    EXPECT_DOUBLE_EQ(s.Pressure_Pa(ghost), s.Pressure_Pa(mirror));
+  }
+}
+
+TEST(Solver, SpongeRelaxesTowardsAmbient) {
+  // Inside a sponge the disturbance decays; outside it is untouched by the sponge term.
+  SolverOptions o;
+  o.faces[1].sponge_thickness_m = 0.05;
+  Solver s(Box(10), o);
+  s.SetUniform(5.0, Eigen::Vector3d::Zero());
+  for (int n = 0; n < 10; ++n) s.Step(s.StableStep());
+  const Grid& g = s.grid();
+  EXPECT_LT(std::abs(s.Pressure_Pa(g.Index(9, 5, 5))), 5.0);
+}
+
+TEST(Solver, NonFiniteStateIsReportedAndTheLastGoodStateKept) {
+  SolverOptions o;
+  Solver s(Box(6), o);
+  s.SetUniform(0.0, Eigen::Vector3d::Zero());
+  s.mutable_state().density_kg_m3[s.grid().Index(3, 3, 3)] = std::nan("");
+  const double t0 = s.Time_s();
+  EXPECT_THROW(s.Step(1e-6), core::NumericalError);
+  EXPECT_EQ(s.Time_s(), t0);
+  EXPECT_TRUE(std::isnan(s.state().density_kg_m3[s.grid().Index(3, 3, 3)]));  // restored as it was
+  EXPECT_THROW(s.Step(-1.0), core::NumericalError);
+}
+
+TEST(Solver, RejectsPeriodicMismatch) {
+  SolverOptions o;
+  o.faces[0].kind = BoundaryKind::kPeriodic;
+  EXPECT_THROW(Solver(Box(6), o), core::InputError);
+}
+
+}  // namespace
+}  // namespace tpn::fluid
