@@ -105,6 +105,52 @@ Axis UniformAxis(double lower_m, double upper_m, int cells, bool periodic) {
   return MakeAxis(std::move(faces), periodic);
 }
 
+Axis GradedAxis(double inner_lower_m, double inner_upper_m, double h_m, double lower_layer_m,
+                double upper_layer_m, double growth) {
+  if (!(inner_upper_m > inner_lower_m) || !(h_m > 0) || !(lower_layer_m >= 0) ||
+      !(upper_layer_m >= 0) || !(growth >= 1.0 && growth <= 1.5))
+    throw core::InputError(core::ValueError(
+        "graded grid axis",
+        fmt::format("[{}, {}] m, h = {} m, layers {} and {} m, growth {}", inner_lower_m,
+                    inner_upper_m, h_m, lower_layer_m, upper_layer_m, growth),
+        "invalid axis", "upper > lower, h > 0, layers ≥ 0, growth 1 to 1.5"));
+  const int n = std::max(1, static_cast<int>(std::ceil((inner_upper_m - inner_lower_m) / h_m - 1e-9)));
+  const double h = (inner_upper_m - inner_lower_m) / n;
+  // Layer widths outward from the interior: h·g, h·g², …, the last one ending on the outer face
+  // (merged into its neighbour when it would be thinner than half of it).
+  const auto layer = [&](double thickness) {
+    std::vector<double> widths;
+    double used = 0.0, w = h;
+    while (used < thickness - 1e-12 * thickness) {
+      w *= growth;
+      const double rest = thickness - used;
+      if (rest < 1.5 * w) {  // the last cell: between ½ and 1½ of the next width, or merged
+        if (rest >= 0.5 * w || widths.empty())
+          widths.push_back(rest);
+        else
+          widths.back() += rest;
+        break;
+      }
+      widths.push_back(w);
+      used += w;
+    }
+    return widths;
+  };
+  const auto lower = layer(lower_layer_m);
+  const auto upper = layer(upper_layer_m);
+  std::vector<double> faces;
+  double x = inner_lower_m - lower_layer_m;
+  faces.push_back(x);
+  for (auto it = lower.rbegin(); it != lower.rend(); ++it) faces.push_back(x += *it);
+  faces.back() = inner_lower_m;
+  for (int i = 1; i <= n; ++i) faces.push_back(inner_lower_m + h * i);
+  faces.back() = inner_upper_m;
+  x = inner_upper_m;
+  for (double w : upper) faces.push_back(x += w);
+  if (!upper.empty()) faces.back() = inner_upper_m + upper_layer_m;
+  return MakeAxis(std::move(faces));
+}
+
 std::int64_t Grid::CellCount() const {
   return static_cast<std::int64_t>(Cells(0)) * Cells(1) * Cells(2);
 }

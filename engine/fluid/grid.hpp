@@ -54,6 +54,15 @@ struct Axis {
 Axis MakeAxis(std::vector<double> faces_m, bool periodic = false);
 Axis UniformAxis(double lower_m, double upper_m, int cells, bool periodic = false);
 
+// An axis with cells of size h over [inner_lower, inner_upper] (h shrunk so the interval holds a
+// whole number of cells) and, outside it, layers of the given thicknesses whose cells grow by
+// `growth` per cell (the last cell truncated to end on the layer's outer face; 0 thickness = no
+// layer). The coarse outer cells carry the sponge: long waves keep their resolution, short ones
+// are damped by the filter as they leave, and the layer can be thick compared with the longest
+// wavelength at a small cost in cells.
+Axis GradedAxis(double inner_lower_m, double inner_upper_m, double h_m, double lower_layer_m,
+                double upper_layer_m, double growth = 1.1);
+
 struct Grid {
   std::array<Axis, 3> axes;
 

@@ -45,6 +45,25 @@ TEST(Axis, MetricOfASmoothStretchingIsFourthOrder) {
   EXPECT_GT(error(20) / error(40), 12.0);
 }
 
+TEST(Axis, GradedAxisKeepsTheInteriorUniformAndGrowsOutside) {
+  const Axis a = GradedAxis(-0.3, 0.3, 0.01, 0.2, 0.1, 1.1);
+  EXPECT_DOUBLE_EQ(a.Lower_m(), -0.5);
+  EXPECT_DOUBLE_EQ(a.Upper_m(), 0.4);
+  int interior = 0;
+  for (int i = 0; i < a.Cells(); ++i) {
+    const double x = a.Centre_m(i);
+    if (x > -0.3 && x < 0.3) {
+      EXPECT_NEAR(a.Width_m(i), 0.01, 1e-12);
+      ++interior;
+    }
+    if (i + 1 < a.Cells()) {  // neighbours differ by the growth, the outermost by ≤ 1.5·growth
+      const double r = a.Width_m(i + 1) / a.Width_m(i);
+      EXPECT_LT(std::max(r, 1 / r), 1.65 + 1e-9);
+    }
+  }
+  EXPECT_EQ(interior, 60);
+}
+
 TEST(Axis, RejectsFacesOutOfOrder) {
   EXPECT_THROW(MakeAxis({0.0, 0.2, 0.1}), core::InputError);
   EXPECT_THROW(MakeAxis({0.0}), core::InputError);
