@@ -4,8 +4,10 @@
 tpn_add_module(NAME fluid
   SOURCES
     grid.cpp
+    immersed.cpp
     les.cpp
     solver.cpp
     verification.cpp
+    verification_radiation.cpp
   DEPS tpn::core Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

@@ -75,4 +75,47 @@ struct TaylorGreenResult {
 };
 TaylorGreenResult RunTaylorGreen(const TaylorGreenCase& c);
 
+// A closed icosphere (20·4^subdivisions triangles, outward), for the immersed-boundary cases.
+struct BodySurface;
+BodySurface Icosphere(const Eigen::Vector3d& centre_m, double radius_m, int subdivisions);
+
+// A sphere of radius a pulsating radially with U(t) = ramp(t)·Σ_f U0 sin(2πf t), made by the
+// immersed boundary's moving surface (the same path the tire takes), on an octant with slip
+// planes through its centre and graded sponge layers outside. The amplitude of each tone at a
+// receiver is fitted by least squares after the transient and compared with the exact
+// |p| = ρ0 c U0 (a/r) ka/√(1 + (ka)²).
+struct SphereCase {
+  double radius_m = 0.05;
+  double receiver_distance_m = 0.2;
+  std::vector<double> frequencies_Hz = {500.0, 1000.0, 1600.0, 2500.0};
+  double surface_velocity_m_s = 1e-3;  // U0 per tone (linear acoustics: ~0.4 Pa at 2500 Hz)
+  double cells_per_wavelength = 10.0;  // at the highest frequency
+  double sponge_thickness_m = 0.4;
+  double ramp_s = 2e-3;
+  double window_s = 4e-3;
+  AirModel air;
+};
+
+struct ToneComparison {
+  double frequency_Hz = 0;
+  double computed_Pa = 0;  // amplitude
+  double analytic_Pa = 0;
+  double difference_dB = 0;
+};
+
+struct SphereResult {
+  std::vector<ToneComparison> tones;
+  double spacing_m = 0;
+  std::int64_t cells = 0;
+  std::int64_t ghost_cells = 0;
+  int steps = 0;
+  double seconds = 0;
+};
+SphereResult RunPulsatingSphere(const SphereCase& c);
+
+// Amplitudes of the given tones in a record by least squares on sin, cos and a constant.
+std::vector<double> FitToneAmplitudes(const std::vector<double>& times_s,
+                                      const std::vector<double>& values,
+                                      const std::vector<double>& frequencies_Hz);
+
 }  // namespace tpn::fluid

@@ -4,5 +4,6 @@ tpn_add_gtest(NAME unit_fluid
     grid_test.cpp
     les_test.cpp
     solver_test.cpp
+    immersed_test.cpp
   DEPS tpn::fluid tpn::core
   LABELS unit)

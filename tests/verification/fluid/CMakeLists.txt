@@ -4,5 +4,7 @@ tpn_add_gtest(NAME verification_fluid
   SOURCES
     acoustic_pulse_test.cpp
     taylor_green_test.cpp
+    radiation_test.cpp
+    pulsating_sphere_test.cpp
   DEPS tpn::fluid tpn::core fmt::fmt
   LABELS verification)
