@@ -108,6 +108,15 @@ std::vector<KeyBinding<AirProperties>> AirKeys() {
       RealKey("density_kg_m3", &A::density_kg_m3, "kg/m³", 1.0, 0.5, 2.0, "ρ0 (Table 4.2: 1.205)."),
       RealKey("smagorinsky_constant", &A::smagorinsky_constant, "", 1.0, 0, 0.5,
               "C of the Smagorinsky model, Eq 4.13 (0.10)."),
+      ChoiceKey("ambient", &A::ambient, {{"hood", AirAmbient::kHood}, {"wind", AirAmbient::kWind}},
+                "Far air: at rest with the axle under the CPX hood (thesis §4.2), or the wind of "
+                "driving through still air (−V)."),
+      RealKey("margin_mm", &A::margin_m, "mm", kMmToM, 10, 1000,
+              "Clearance of the interior Ω_i around the tire and the microphones."),
+      RealKey("sponge_thickness_mm", &A::sponge_thickness_m, "mm", kMmToM, 20, 3000,
+              "Thickness of the absorbing sponge Ω_e around Ω_i (not at the road)."),
+      RealKey("sponge_growth", &A::sponge_growth, "", 1.0, 1.0, 1.5,
+              "Growth of the cell size per cell through the sponge."),
   };
 }
 
@@ -126,6 +135,15 @@ std::vector<KeyBinding<MeshSpec>> MeshKeys() {
                          "Override of the preset's meridional nodes."),
       OptionalIntegerKey("fluid_cells", &M::fluid_cells, 1000, 1e9,
                          "Override of the preset's air cell target."),
+      ChoiceKey("air_indicator", &M::air_indicator,
+                {{"pressure_gradient", AirIndicator::kPressureGradient},
+                 {"velocity_gradient", AirIndicator::kVelocityGradient},
+                 {"both", AirIndicator::kBoth}},
+                "Field of the adaptation criterion, Eq 4.21."),
+      RealKey("air_h_min_mm", &M::air_h_min_m, "mm", kMmToM, 0, 1000,
+              "Smallest air cell h_min of Eq 4.21; 0 = a quarter of the λ/10 size."),
+      RealKey("air_adapt_interval_revolutions", &M::air_adapt_interval_revolutions, "", 1.0, 0,
+              100, "Air grid adapted every this many revolutions; 0 = once, after 1/8."),
       RealKey("patch_grading", &M::patch_grading, "", 1.0, 0.0, 0.9,
               "Circumferential grading c: stations at φ = 2πu − c·sin 2πu, spacing at the patch "
               "(1 − c)/(1 + c) of the top's. 0 = uniform (needed by modes and rolling); e.g. 0.6 "
@@ -193,7 +211,13 @@ std::vector<KeyBinding<OutputSpec>> OutputKeys() {
       BooleanKey("fields", &O::fields, "Write fields/*.vtu + .pvd for ParaView."),
       RealKey("field_interval_s", &O::field_interval_s, "s", 1.0, 1e-6, 10,
               "Time between field snapshots."),
-      BooleanKey("spl_map", &O::spl_map, "Write the SPL map on the plane 100 mm above the road."),
+      BooleanKey("spl_map", &O::spl_map, "Write the SPL map on a plane above the road."),
+      RealKey("spl_map_height_mm", &O::spl_map_height_m, "mm", kMmToM, 1, 1000,
+              "Height of the SPL map's plane (thesis: 100)."),
+      RealKey("spl_map_spacing_mm", &O::spl_map_spacing_m, "mm", kMmToM, 1, 200,
+              "Point spacing of the SPL map."),
+      RealKey("probe_sample_rate_Hz", &O::probe_sample_rate_Hz, "Hz", 1.0, 1000, 1e6,
+              "Sample rate of probes.csv (thesis: 50000)."),
   };
 }
 

@@ -58,12 +58,26 @@ struct PavementSpec {
   bool IsValid(std::string* why) const;
 };
 
+// What the air does far from the tire, in the axle frame.
+enum class AirAmbient {
+  kHood,  // at rest with the axle: the CPX hood shields the wind (thesis §4.2, "a zero speed is
+          // given to the air")
+  kWind,  // still air the vehicle drives through: −V along x in the axle frame
+};
+
 struct AirProperties {  // Table 4.2, air at 20 °C
   double temperature_C = 20.0;
   double kinematic_viscosity_m2_s = 1.51e-5;
   double bulk_modulus_Pa = 142000.0;            // κ in ρ = ρ0(1 + p/κ)
   double density_kg_m3 = 1.205;                 // ρ0
   double smagorinsky_constant = 0.10;           // C of Eq 4.13
+  AirAmbient ambient = AirAmbient::kHood;
+  // The air domain: the box around the tire and the microphones, widened by margin_m, is the
+  // interior Ω_i (cells ≤ λ/10 at run.fmax_Hz); the absorbing region Ω_e (sponge) of the given
+  // thickness surrounds it except at the road, its cells growing by sponge_growth per cell.
+  double margin_m = 0.05;
+  double sponge_thickness_m = 0.2;
+  double sponge_growth = 1.2;
   [[nodiscard]] double SoundSpeed_m_s() const;  // √(κ/ρ0)
 
   // False with "section.key = value: problem; accepted: …" in *why if a value is out of range
@@ -72,12 +86,19 @@ struct AirProperties {  // Table 4.2, air at 20 °C
 };
 
 enum class MeshPreset { kQuick, kStandard, kFine };
+enum class AirIndicator { kPressureGradient, kVelocityGradient, kBoth };  // Eq 4.21's field
 
 struct MeshSpec {
   MeshPreset preset = MeshPreset::kStandard;     // DESIGN.md §7
   std::optional<int> circumferential_divisions;  // override of the preset
   std::optional<int> meridional_nodes;
   std::optional<std::int64_t> fluid_cells;  // target cell count of the air mesh
+  // Adaptation of the air grid (Eq 4.21–4.25): the field of the criterion, the smallest cell
+  // (0 = a quarter of the λ/10 size), and how often the grid is adapted during a run (in tire
+  // revolutions; 0 = only once, after the first interval of 1/8 revolution).
+  AirIndicator air_indicator = AirIndicator::kBoth;
+  double air_h_min_m = 0.0;
+  double air_adapt_interval_revolutions = 0.25;
   // Circumferential grading c ∈ [0, 0.9): stations at φ = 2πu − c·sin 2πu (u = j/N), so the
   // spacing at the patch (φ = 0) is (1 − c)/(1 + c) of that at the top. 0 = uniform. For static
   // footprints (cheap fine patches for calibration); modal and rolling analyses need 0.
@@ -96,7 +117,7 @@ struct RunControl {
   double settle_revolutions = 0.5;  // rolled before recording, to reach steady state
   double time_step_s = 2e-5;        // the thesis's step (§6.1)
   double fmin_Hz = 100.0;           // analysed band range; fmax also sets the air mesh (λ/10)
-  double fmax_Hz = 5000.0;
+  double fmax_Hz = 2500.0;  // the thesis's band top (§4.7.1, Eq 4.26: 500–2500 Hz)
   Coupling coupling = Coupling::kTwoWay;
   int fsi_max_iterations = 15;  // Eq 4.17–4.18
   double fsi_tolerance = 1e-3;  // Eq 4.19–4.20, relative
@@ -126,6 +147,9 @@ struct OutputSpec {
   bool fields = true;              // fields/*.vtu + .pvd for ParaView
   double field_interval_s = 1e-3;  // time between field snapshots
   bool spl_map = false;            // SPL map on the plane 100 mm above the road
+  double spl_map_height_m = 0.1;   // thesis Figs 4.26, 5.19, 6.17
+  double spl_map_spacing_m = 0.01;
+  double probe_sample_rate_Hz = 50000.0;  // thesis §4.6.2
 
   // False with "section.key = value: problem; accepted: …" in *why if a value is out of range
   // or a rule between keys is broken (the same checks as reading a case file).

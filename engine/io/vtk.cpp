@@ -159,6 +159,68 @@ void WriteVtu(const std::filesystem::path& path, const VtuGrid& grid) {
   WriteFileAtomically(path, FormatVtu(grid));
 }
 
+std::string VtrGrid::Problem() const {
+  for (int a = 0; a < 3; ++a)
+    if (coordinates[static_cast<std::size_t>(a)].empty())
+      return fmt::format("coordinate list {} is empty", "xyz"[a]);
+  const std::size_t n = PointCount();
+  for (const auto& a : point_ints)
+    if (a.values.size() != n)
+      return fmt::format("array {}: {} values, {} points", a.name, a.values.size(), n);
+  for (const auto& a : point_scalars)
+    if (a.values.size() != n)
+      return fmt::format("array {}: {} values, {} points", a.name, a.values.size(), n);
+  for (const auto& a : point_vectors)
+    if (a.values.size() != n)
+      return fmt::format("array {}: {} values, {} points", a.name, a.values.size(), n);
+  return {};
+}
+
+std::string FormatVtr(const VtrGrid& grid) {
+  assert(grid.Problem().empty());
+  const auto nx = grid.coordinates[0].size(), ny = grid.coordinates[1].size(),
+             nz = grid.coordinates[2].size();
+  std::string out;
+  out += "<?xml version=\"1.0\"?>\n";
+  out +=
+      "<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n";
+  fmt::format_to(std::back_inserter(out), "  <RectilinearGrid WholeExtent=\"0 {} 0 {} 0 {}\">\n",
+                 nx - 1, ny - 1, nz - 1);
+  fmt::format_to(std::back_inserter(out), "    <Piece Extent=\"0 {} 0 {} 0 {}\">\n", nx - 1, ny - 1,
+                 nz - 1);
+  out += "      <Coordinates>\n";
+  for (int a = 0; a < 3; ++a) {
+    OpenArray(out, "Float64", std::string(1, "xyz"[a]), 1);
+    WriteValues(out, grid.coordinates[static_cast<std::size_t>(a)], 1);
+    CloseArray(out);
+  }
+  out += "      </Coordinates>\n";
+  out += "      <PointData>\n";
+  for (const auto& a : grid.point_ints) {
+    OpenArray(out, "Int32", a.name, 1);
+    WriteValues(out, a.values, 12);
+    CloseArray(out);
+  }
+  for (const auto& a : grid.point_scalars) {
+    OpenArray(out, "Float64", a.name, 1);
+    WriteValues(out, a.values, 6);
+    CloseArray(out);
+  }
+  for (const auto& a : grid.point_vectors) {
+    OpenArray(out, "Float64", a.name, 3);
+    WriteValues(out, Flatten(a.values), 3);
+    CloseArray(out);
+  }
+  out += "      </PointData>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n";
+  return out;
+}
+
+void WriteVtr(const std::filesystem::path& path, const VtrGrid& grid) {
+  if (const std::string why = grid.Problem(); !why.empty()) FailWrite(path, why);
+  WriteFileAtomically(path, FormatVtr(grid));
+}
+
 std::string FormatPvd(const std::vector<PvdEntry>& entries) {
   std::string out;
   out += "<?xml version=\"1.0\"?>\n";

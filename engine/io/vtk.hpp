@@ -55,6 +55,22 @@ std::string FormatVtu(const VtuGrid& grid);
 // grid is inconsistent or the file cannot be written.
 void WriteVtu(const std::filesystem::path& path, const VtuGrid& grid);
 
+// A RectilinearGrid (.vtr): the points are the tensor product of three coordinate lists (here
+// the air's cell centres), with data per point, x fastest. ParaView shows it as a block.
+struct VtrGrid {
+  std::array<std::vector<double>, 3> coordinates;
+  std::vector<VtuIntArray> point_ints;
+  std::vector<VtuScalarArray> point_scalars;
+  std::vector<VtuVectorArray> point_vectors;
+
+  [[nodiscard]] std::size_t PointCount() const {
+    return coordinates[0].size() * coordinates[1].size() * coordinates[2].size();
+  }
+  [[nodiscard]] std::string Problem() const;
+};
+std::string FormatVtr(const VtrGrid& grid);
+void WriteVtr(const std::filesystem::path& path, const VtrGrid& grid);
+
 struct PvdEntry {
   double time_s = 0.0;
   std::filesystem::path file;  // as written into the collection (relative to the .pvd's folder)
