@@ -16,5 +16,6 @@ Runner AddModesCommand(CLI::App& app);
 Runner AddFrfCommand(CLI::App& app);
 Runner AddFootprintCommand(CLI::App& app);
 Runner AddRollCommand(CLI::App& app);
+Runner AddAirCommand(CLI::App& app);
 
 }  // namespace tpn::cli

@@ -20,8 +20,9 @@ int RunTpn(int argc, char** argv) {
       "Available now: `check` (validate a case file), `spectrum` (A-weighted one-third-octave\n"
       "spectrum and overall dB(A) of a pressure record), `mesh` (the tire's shell mesh),\n"
       "`modes` (natural modes of the inflated tire on its rim), `frf` (its point\n"
-      "mobility at the crown), `footprint` (static contact patches under load) and `roll`\n"
-      "(the rolling tire in time: forces, tread motion)."};
+      "mobility at the crown), `footprint` (static contact patches under load), `roll`\n"
+      "(the rolling tire in time: forces, tread motion) and `air` (the air around the rigid\n"
+      "rolling tire: probes, spectra, SPL map)."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
@@ -36,6 +37,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddFrfCommand);
   add(tpn::cli::AddFootprintCommand);
   add(tpn::cli::AddRollCommand);
+  add(tpn::cli::AddAirCommand);
 
   try {
     app.parse(argc, argv);
