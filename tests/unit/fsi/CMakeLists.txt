@@ -1,0 +1,7 @@
+# Unit tests of tpn::fsi: the tire body for the air, the air domain and its adaptation.
+tpn_add_gtest(NAME unit_fsi
+  SOURCES
+    tire_body_test.cpp
+    air_domain_test.cpp
+  DEPS tpn::fsi tpn::fluid tpn::remesh tpn::structure tpn::tire tpn::core
+  LABELS unit)

@@ -1,0 +1,120 @@
+// The air domain of a case: the λ/10 rule and its refusal message, the caps, the transfer of the
+// state between grids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fsi/air_domain.hpp"
+
+namespace tpn::fsi {
+namespace {
+
+acoustics::TireEnvelope Envelope() {
+  acoustics::TireEnvelope e;
+  e.outer_radius_m = 0.31;
+  e.section_width_m = 0.19;
+  e.axle_height_m = 0.30;
+  e.patch_half_length_m = 0.06;
+  return e;
+}
+
+core::Case CaseWith(double fmax_Hz, core::MeshPreset preset) {
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  c.run.fmax_Hz = fmax_Hz;
+  c.mesh.preset = preset;
+  c.mesh.fluid_cells.reset();
+  return c;
+}
+
+std::vector<acoustics::Probe> Cpx() {
+  return {{"cpx_rear", Eigen::Vector3d(-0.2, 0.295, 0.1)},
+          {"cpx_front", Eigen::Vector3d(0.2, 0.295, 0.1)}};
+}
+
+TEST(AirDomain, PresetTargets) {
+  core::MeshSpec m;
+  m.preset = core::MeshPreset::kQuick;
+  EXPECT_EQ(FluidCellTarget(m), 30000);  // DESIGN.md §7
+  m.preset = core::MeshPreset::kStandard;
+  EXPECT_EQ(FluidCellTarget(m), 200000);
+  m.fluid_cells = 12345;
+  EXPECT_EQ(FluidCellTarget(m), 12345);
+}
+
+TEST(AirDomain, InitialGridKeepsTenCellsPerWavelengthAroundTheTireAndMicrophones) {
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  EXPECT_NEAR(d.wave_spacing_m, 343.3 / 10000.0, 1e-3);  // λ/10 at 1 kHz, c = √(κ/ρ0)
+  const fluid::Grid g = InitialAirGrid(d, "case.toml");
+  EXPECT_LE(static_cast<double>(g.CellCount()), 1.1 * 30000);
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < g.Cells(a); ++i) {
+      const auto& ax = g.axes[static_cast<std::size_t>(a)];
+      const double lo = ax.faces_m[static_cast<std::size_t>(i)],
+                   hi = ax.faces_m[static_cast<std::size_t>(i) + 1];
+      if (hi > d.wave_lo_m[a] && lo < d.wave_hi_m[a])
+        EXPECT_LE(ax.Width_m(i), d.wave_spacing_m * (1 + 1e-9));
+    }
+  // The microphones are inside Ω_i.
+  for (const auto& p : Cpx())
+    EXPECT_TRUE((p.position_m.array() >= d.wave_lo_m.array()).all() &&
+                (p.position_m.array() <= d.wave_hi_m.array()).all());
+}
+
+TEST(AirDomain, BandTheCellTargetCannotCarryIsRefusedNamingWhatToChange) {
+  const core::Case c = CaseWith(2500.0, core::MeshPreset::kQuick);
+  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  try {
+    (void)InitialAirGrid(d, "case.toml");
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run.fmax_Hz"), std::string::npos) << m;
+    EXPECT_NE(m.find("13.7 mm"), std::string::npos) << m;  // λ/10 at 2500 Hz
+    EXPECT_NE(m.find("mesh.fluid_cells"), std::string::npos) << m;
+  }
+}
+
+TEST(AirDomain, TransferBetweenGridsConservesMassAndMomentumToRoundOff) {
+  // The regrid of a run: ρ and ρU moved by the conservative transfer keep Σ q V over the box.
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  fluid::SolverOptions o;
+  fluid::Solver a(InitialAirGrid(d, "case.toml"), o);
+  a.SetState([](const Eigen::Vector3d& x, double* p, Eigen::Vector3d* u) {
+    *p = 200.0 * std::sin(9 * x.x()) * std::cos(7 * x.y()) + 50.0 * x.z();
+    *u = Eigen::Vector3d(10 * std::cos(5 * x.z()), 3 * x.x(), -2.0);
+  });
+  const fluid::Grid& ga = a.grid();
+  std::vector<double> faces_x;  // a different grid of the same box: every x cell split in two
+  for (int i = 0; i < ga.Cells(0); ++i) {
+    faces_x.push_back(ga.axes[0].faces_m[static_cast<std::size_t>(i)]);
+    faces_x.push_back(ga.axes[0].Centre_m(i));
+  }
+  faces_x.push_back(ga.axes[0].Upper_m());
+  fluid::Solver b(fluid::MakeGrid(fluid::MakeAxis(faces_x), ga.axes[1], ga.axes[2]), o);
+  TransferAirState(a, b);
+  auto totals = [](const fluid::Solver& s) {
+    std::array<double, 4> t{};
+    const fluid::Grid& g = s.grid();
+    for (int k = 0; k < g.Cells(2); ++k)
+      for (int j = 0; j < g.Cells(1); ++j)
+        for (int i = 0; i < g.Cells(0); ++i) {
+          const double V = g.Volume_m3(i, j, k);
+          const std::size_t p = g.Index(i, j, k);
+          t[0] += s.state().density_kg_m3[p] * V;
+          for (int c2 = 0; c2 < 3; ++c2)
+            t[static_cast<std::size_t>(c2) + 1] +=
+                s.state().momentum_kg_m2_s[static_cast<std::size_t>(c2)][p] * V;
+        }
+    return t;
+  };
+  const auto ta = totals(a), tb = totals(b);
+  EXPECT_NEAR(tb[0], ta[0], 1e-13 * ta[0]);  // mass to round-off
+  for (int c2 = 1; c2 < 4; ++c2)
+    EXPECT_NEAR(tb[static_cast<std::size_t>(c2)], ta[static_cast<std::size_t>(c2)], 1e-12 * ta[0]);
+}
+
+}  // namespace
+}  // namespace tpn::fsi
