@@ -43,3 +43,8 @@ add_executable(bench_footprint bench_footprint.cpp)
 target_link_libraries(bench_footprint PRIVATE tpn::contact tpn::structure tpn::core fmt::fmt
                                               TBB::tbb tpn_build_flags)
 target_compile_definitions(bench_footprint PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Air step on a ~200 000-cell box with STREAM-triad bandwidth in the same process (issue 5 budget:
+# one revolution at 70 km/h, 0.1076 s of air, ≤ 5 min on 2 cores); `--cells N --threads T`.
+add_executable(bench_fluid bench_fluid.cpp)
+target_link_libraries(bench_fluid PRIVATE tpn::fluid fmt::fmt TBB::tbb tpn_build_flags)

@@ -1,5 +1,5 @@
 # tpn::fluid — slightly compressible LES of the air around the tire (Eq 4.8–4.13): a stretched
-# Cartesian grid, fourth-order central differences with a sixth-order filter, low-storage
+# Cartesian grid, eighth-order central differences with an eighth-order filter, low-storage
 # Runge–Kutta, moving no-slip pavement wall, sponge exterior, ghost-cell immersed boundary.
 tpn_add_module(NAME fluid
   SOURCES

@@ -1,3 +1,6 @@
+// The air solver (solver.hpp). Longer than the usual 400 lines because the step's kernels live
+// here next to the passes that call them: row kernels (plain vectorisable loops), then the
+// right-hand side fused with the Runge–Kutta update (RkStage), the filter and the step.
 #include "fluid/solver.hpp"
 
 #include <fmt/format.h>
@@ -37,27 +40,30 @@ bool Fail(std::string* why, std::string message) {
   return false;
 }
 
-// Fourth-order first derivative in index space at p along stride s.
-inline double D4(const double* f, std::size_t p, std::ptrdiff_t s) {
-  return (8.0 * (f[p + s] - f[p - s]) - (f[p + 2 * s] - f[p - 2 * s])) * (1.0 / 12.0);
-}
-
-// Eighth-order first derivative in index space of the values f(o) at offsets o = −4 … 4:
-// ⅘(f₁ − f₋₁) − ⅕(f₂ − f₋₂) + 4/105(f₃ − f₋₃) − 1/280(f₄ − f₋₄). Phase error of the modified
-// wavenumber: 2·10⁻⁵ at 10 cells per wavelength, 0.6 % at 5 (sixth order: 3·10⁻⁴ and 2 %); the
-// Gaussian pulse carries a third of its amplitude spectrum beyond 5 cells per wavelength when
-// its peak is at 10, so this is what keeps its amplitude within 2 % (issue 5).
-template <class F>
-inline double D8(F&& f) {
-  return 0.8 * (f(1) - f(-1)) - 0.2 * (f(2) - f(-2)) + (4.0 / 105.0) * (f(3) - f(-3)) -
-         (1.0 / 280.0) * (f(4) - f(-4));
-}
-
 template <class F>
 void ParallelPlanes(int k_begin, int k_end, F&& body) {
   tbb::parallel_for(tbb::blocked_range<int>(k_begin, k_end), [&](const tbb::blocked_range<int>& r) {
     for (int k = r.begin(); k != r.end(); ++k) body(k);
   });
+}
+
+// Rows (j, k) of a stencil pass, plane by plane in blocks of at most kPlaneBlock planes per task
+// (small enough to share the work evenly, large enough that the z-stencil planes are reused
+// within a task; the order j outer, k inner within a block measured the same). `body(scratch,
+// j, k)` gets per-task scratch of scratch_size doubles.
+constexpr int kPlaneBlock = 8;
+
+template <class F>
+void ParallelRows(int k_begin, int k_end, int j_begin, int j_end, std::size_t scratch_size,
+                  F&& body) {
+  tbb::parallel_for(
+      tbb::blocked_range<int>(k_begin, k_end, kPlaneBlock),
+      [&](const tbb::blocked_range<int>& r) {
+        std::vector<double> scratch(scratch_size);
+        for (int k = r.begin(); k != r.end(); ++k)
+          for (int j = j_begin; j < j_end; ++j) body(scratch.data(), j, k);
+      },
+      tbb::simple_partitioner());
 }
 
 }  // namespace
@@ -112,11 +118,13 @@ Solver::Solver(Grid grid, SolverOptions options)
   const std::size_t n = grid_.PaddedSize();
   q_.Resize(n);
   dq_.Resize(n);
-  rhs_.Resize(n);
+  next_.Resize(n);
   scratch_.Resize(n);
+  last_good_.Resize(n);
   for (auto& v : velocity_) v.assign(n, 0.0);
   pressure_.assign(n, 0.0);
   for (auto& s : stress_) s.assign(n, 0.0);
+  for (auto& f : flux_) f.assign(n, 0.0);
   kind_.assign(n, CellKind::kFluid);
 
   const double c = options_.air.SoundSpeed_m_s();
@@ -311,53 +319,60 @@ void Solver::FillFace(FlowState& q, int face) const {
   const int b2 = (a + 2) % 3;
   const int n = grid_.Cells(a);
   const auto stride = grid_.Strides();
+  const std::ptrdiff_t sa = stride[static_cast<std::size_t>(a)];
+  const std::ptrdiff_t s1 = stride[static_cast<std::size_t>(b1)];
+  const std::ptrdiff_t s2 = stride[static_cast<std::size_t>(b2)];
   const auto& bc = options_.faces[static_cast<std::size_t>(face)];
   const auto& wall = wall_velocity_[static_cast<std::size_t>(face)];
-  for (int v = -kGhost; v < grid_.Cells(b2) + kGhost; ++v)
-    for (int u = -kGhost; u < grid_.Cells(b1) + kGhost; ++u) {
-      std::array<int, 3> ijk{};
-      ijk[static_cast<std::size_t>(b1)] = u;
-      ijk[static_cast<std::size_t>(b2)] = v;
-      ijk[static_cast<std::size_t>(a)] = 0;
-      const std::size_t base = grid_.Index(ijk[0], ijk[1], ijk[2]);
-      const auto at = [&](int m) {
-        return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(base) +
-                                        stride[static_cast<std::size_t>(a)] * m);
-      };
-      for (int m = 0; m < kGhost; ++m) {
-        const int g = upper ? n + m : -1 - m;
-        int s = 0;  // the source cell
-        switch (bc.kind) {
-          case BoundaryKind::kPeriodic:
-            s = upper ? m : n - 1 - m;
-            break;
-          case BoundaryKind::kOpen:
-            s = upper ? n - 1 : 0;
-            break;
-          default:
-            s = upper ? n - 1 - m : m;
-            break;  // mirror
-        }
-        const std::size_t pg = at(g);
-        const std::size_t ps = at(s);
-        q.density_kg_m3[pg] = q.density_kg_m3[ps];
+  const int n1 = grid_.Padded(b1), n2 = grid_.Padded(b2);
+  // Ghost layer m (0 … kGhost − 1 outwards) and its source cell, in cells along the axis.
+  std::array<std::ptrdiff_t, kGhost> ghost{}, source{};
+  for (int m = 0; m < kGhost; ++m) {
+    ghost[static_cast<std::size_t>(m)] = upper ? n + m : -1 - m;
+    switch (bc.kind) {
+      case BoundaryKind::kPeriodic:
+        source[static_cast<std::size_t>(m)] = upper ? m : n - 1 - m;
+        break;
+      case BoundaryKind::kOpen:
+        source[static_cast<std::size_t>(m)] = upper ? n - 1 : 0;
+        break;
+      default:
+        source[static_cast<std::size_t>(m)] = upper ? n - 1 - m : m;
+        break;  // mirror
+    }
+  }
+  double* rho = q.density_kg_m3.data();
+  const std::array<double*, 3> mom = {q.momentum_kg_m2_s[0].data(), q.momentum_kg_m2_s[1].data(),
+                                      q.momentum_kg_m2_s[2].data()};
+  const bool wall_kind = bc.kind == BoundaryKind::kWall;
+  const int flip = bc.kind == BoundaryKind::kSlip ? a : -1;  // the component that changes sign
+  // Point (u, v) of the face (padded indices 0 … n1 − 1, 0 … n2 − 1) at layer 0 along the axis.
+  const std::ptrdiff_t origin =
+      static_cast<std::ptrdiff_t>(grid_.Index(0, 0, 0)) - kGhost * s1 - kGhost * s2;
+  // Lines v write disjoint ghosts from sources of their own, so they run in parallel.
+  ParallelPlanes(0, n2, [&](int v) {
+    for (int u = 0; u < n1; ++u) {
+      const std::ptrdiff_t base = origin + s1 * u + s2 * v;
+      const Eigen::Vector3d* uw =
+          wall_kind ? &wall[static_cast<std::size_t>(u) +
+                            static_cast<std::size_t>(n1) * static_cast<std::size_t>(v)]
+                    : nullptr;
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
+        const auto pg = static_cast<std::size_t>(base + sa * ghost[m]);
+        const auto ps = static_cast<std::size_t>(base + sa * source[m]);
+        rho[pg] = rho[ps];
         for (int d = 0; d < 3; ++d) {
-          const auto& src = q.momentum_kg_m2_s[static_cast<std::size_t>(d)];
-          auto& dst = q.momentum_kg_m2_s[static_cast<std::size_t>(d)];
-          if (bc.kind == BoundaryKind::kSlip && d == a) {
-            dst[pg] = -src[ps];
-          } else if (bc.kind == BoundaryKind::kWall) {
+          double* md = mom[static_cast<std::size_t>(d)];
+          if (uw) {
             // No slip: u_g = 2 u_wall − u_s, so the wall value is the average of the two.
-            const double uw = wall[static_cast<std::size_t>(u + kGhost) +
-                                   static_cast<std::size_t>(grid_.Padded(b1)) *
-                                       static_cast<std::size_t>(v + kGhost)][d];
-            dst[pg] = q.density_kg_m3[pg] * (2.0 * uw - src[ps] / q.density_kg_m3[ps]);
+            md[pg] = rho[pg] * (2.0 * (*uw)[d] - md[ps] / rho[ps]);
           } else {
-            dst[pg] = src[ps];
+            md[pg] = d == flip ? -md[ps] : md[ps];
           }
         }
       }
     }
+  });
 }
 
 void Solver::FillGhosts(FlowState& q, double time_s) {
@@ -365,32 +380,245 @@ void Solver::FillGhosts(FlowState& q, double time_s) {
   if (ghost_fill_) ghost_fill_(*this, q, time_s);
 }
 
-void Solver::ComputeRhs(FlowState& q, double time_s, FlowState& rhs) {
+namespace {
+
+// Row kernels of the right-hand side and the filter. Each is a plain loop over the cells of one
+// grid row on restrict-qualified pointers (already offset to the row), without branches, so the
+// compiler vectorises it at the baseline instruction set; stencil neighbours along y and z are at
+// the strides sy and sz. The arithmetic is written in the same order as the formulas of the file
+// header, so the result does not depend on how the rows are shared among threads.
+
+// The row kernels are compiled twice on x86-64 with GCC or Clang, for the baseline (SSE2) and for
+// AVX2, and the loader picks the one the CPU runs (function multiversioning; CI machines are
+// unknown, so no -march). AVX2 without FMA performs the same IEEE operations on twice the lanes,
+// so both give bit-identical results.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define TPN_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define TPN_ROW_KERNEL
+#endif
+
+// Eighth-order first derivative in index space at *f along stride s, from the values f(o) at
+// offsets o = −4 … 4: ⅘(f₁ − f₋₁) − ⅕(f₂ − f₋₂) + 4/105(f₃ − f₋₃) − 1/280(f₄ − f₋₄).
+// Phase error of the modified wavenumber: 2·10⁻⁵ at 10 cells per wavelength, 0.6 % at 5
+// (sixth order: 3·10⁻⁴ and 2 %); the Gaussian pulse carries a third of its amplitude spectrum
+// beyond 5 cells per wavelength when its peak is at 10, so this is what keeps its amplitude
+// within 2 % (issue 5).
+inline double D8At(const double* f, std::ptrdiff_t s) {
+  return 0.8 * (f[s] - f[-s]) - 0.2 * (f[2 * s] - f[-2 * s]) +
+         (4.0 / 105.0) * (f[3 * s] - f[-3 * s]) - (1.0 / 280.0) * (f[4 * s] - f[-4 * s]);
+}
+
+// Fourth-order first derivative in index space at *f along stride s.
+inline double D4At(const double* f, std::ptrdiff_t s) {
+  return (8.0 * (f[s] - f[-s]) - (f[2 * s] - f[-2 * s])) * (1.0 / 12.0);
+}
+
+// δ⁸ f at *f along stride s: the filter's eighth difference.
+inline double Delta8At(const double* f, std::ptrdiff_t s) {
+  return (f[-4 * s] + f[4 * s]) - 8.0 * (f[-3 * s] + f[3 * s]) + 28.0 * (f[-2 * s] + f[2 * s]) -
+         56.0 * (f[-s] + f[s]) + 70.0 * f[0];
+}
+
+// Velocity u = m/ρ and the momentum fluxes along z, F_cz = m_c u_z + p δ_cz, of n points.
+[[gnu::noinline]] TPN_ROW_KERNEL void PrimitiveRow(
+    std::size_t n, double rho0, double kappa_over_rho0, const double* __restrict rho,
+    const double* __restrict m0, const double* __restrict m1, const double* __restrict m2,
+    double* __restrict u0, double* __restrict u1, double* __restrict u2, double* __restrict fz0,
+    double* __restrict fz1, double* __restrict fz2) {
+  for (std::size_t p = 0; p < n; ++p) {
+    const double inv = 1.0 / rho[p];
+    const double a = m0[p] * inv, b = m1[p] * inv, c = m2[p] * inv;
+    const double pr = (rho[p] - rho0) * kappa_over_rho0;
+    u0[p] = a;
+    u1[p] = b;
+    u2[p] = c;
+    fz0[p] = m0[p] * c;
+    fz1[p] = m1[p] * c;
+    fz2[p] = m2[p] * c + pr;
+  }
+}
+
+// The momentum fluxes along x of n points (the row with its ghosts), into line buffers.
+[[gnu::noinline]] TPN_ROW_KERNEL void FluxXRow(std::size_t n, double rho0, double kappa_over_rho0,
+                                               const double* __restrict rho,
+                                               const double* __restrict m0,
+                                               const double* __restrict m1,
+                                               const double* __restrict m2,
+                                               const double* __restrict u0, double* __restrict f0,
+                                               double* __restrict f1, double* __restrict f2) {
+  for (std::size_t p = 0; p < n; ++p) {
+    f0[p] = m0[p] * u0[p] + (rho[p] - rho0) * kappa_over_rho0;
+    f1[p] = m1[p] * u0[p];
+    f2[p] = m2[p] * u0[p];
+  }
+}
+
+// Fourth-order velocity gradients g_cd = ∂u_c/∂x_d of n cells and the strain invariant e:e
+// (e = ½(g + gᵀ), Eq 4.11) that the sub-grid model takes the square root of.
+[[gnu::noinline]] TPN_ROW_KERNEL void GradientRow(
+    std::size_t n, std::ptrdiff_t sy, std::ptrdiff_t sz, double my, double mz,
+    const double* __restrict mx, const double* __restrict u0, const double* __restrict u1,
+    const double* __restrict u2, double* __restrict g00, double* __restrict g01,
+    double* __restrict g02, double* __restrict g10, double* __restrict g11, double* __restrict g12,
+    double* __restrict g20, double* __restrict g21, double* __restrict g22, double* __restrict ee) {
+  for (std::size_t p = 0; p < n; ++p) {
+    const double a00 = mx[p] * D4At(u0 + p, 1), a01 = my * D4At(u0 + p, sy),
+                 a02 = mz * D4At(u0 + p, sz);
+    const double a10 = mx[p] * D4At(u1 + p, 1), a11 = my * D4At(u1 + p, sy),
+                 a12 = mz * D4At(u1 + p, sz);
+    const double a20 = mx[p] * D4At(u2 + p, 1), a21 = my * D4At(u2 + p, sy),
+                 a22 = mz * D4At(u2 + p, sz);
+    const double sxy = 0.5 * (a01 + a10);
+    const double sxz = 0.5 * (a02 + a20);
+    const double syz = 0.5 * (a12 + a21);
+    ee[p] = a00 * a00 + a11 * a11 + a22 * a22 + 2.0 * (sxy * sxy + sxz * sxz + syz * syz);
+    g00[p] = a00;
+    g01[p] = a01;
+    g02[p] = a02;
+    g10[p] = a10;
+    g11[p] = a11;
+    g12[p] = a12;
+    g20[p] = a20;
+    g21[p] = a21;
+    g22[p] = a22;
+  }
+}
+
+// Viscous stress (xx, yy, zz, xy, xz, yz) of n cells from the gradients, μ = μ0 + √2 ρ l² √(e:e)
+// (Eq 4.13) when the sub-grid model is on (root_ee holds √(e:e): the square root is taken in a
+// scalar loop of its own, since with errno semantics it keeps the compiler from vectorising).
+template <bool kSmagorinsky>
+[[gnu::noinline]] TPN_ROW_KERNEL void StressRow(
+    std::size_t n, double mu0, const double* __restrict g00, const double* __restrict g01,
+    const double* __restrict g02, const double* __restrict g10, const double* __restrict g11,
+    const double* __restrict g12, const double* __restrict g20, const double* __restrict g21,
+    const double* __restrict g22, const double* __restrict rho, const double* __restrict l2,
+    const double* __restrict root_ee, double* __restrict t0, double* __restrict t1,
+    double* __restrict t2, double* __restrict t3, double* __restrict t4, double* __restrict t5) {
+  for (std::size_t p = 0; p < n; ++p) {
+    double mu = mu0;
+    if constexpr (kSmagorinsky) mu += std::sqrt(2.0) * rho[p] * l2[p] * root_ee[p];  // Eq 4.13
+    const double div = g00[p] + g11[p] + g22[p];
+    const double lam = -2.0 / 3.0 * mu * div;
+    t0[p] = 2.0 * mu * g00[p] + lam;
+    t1[p] = 2.0 * mu * g11[p] + lam;
+    t2[p] = 2.0 * mu * g22[p] + lam;
+    t3[p] = mu * (g01[p] + g10[p]);
+    t4[p] = mu * (g02[p] + g20[p]);
+    t5[p] = mu * (g12[p] + g21[p]);
+  }
+}
+
+// ∂ρ/∂t of n cells: −Σ_d (dξ/dx)_d D8_d(m_d) − σ_s (ρ − ρ0).
+[[gnu::noinline]] TPN_ROW_KERNEL void DensityRow(
+    std::size_t n, std::ptrdiff_t sy, std::ptrdiff_t sz, double rho0, double my, double mz,
+    const double* __restrict mx, const double* __restrict m0, const double* __restrict m1,
+    const double* __restrict m2, const double* __restrict rho, const double* __restrict sigma,
+    double* __restrict out) {
+  for (std::size_t p = 0; p < n; ++p) {
+    double drho = 0.0;
+    drho -= mx[p] * D8At(m0 + p, 1);
+    drho -= my * D8At(m1 + p, sy);
+    drho -= mz * D8At(m2 + p, sz);
+    drho -= sigma[p] * (rho[p] - rho0);
+    out[p] = drho;
+  }
+}
+
+// ∂m_c/∂t of n cells: −Σ_d (dξ/dx)_d D8_d(F_cd) + Σ_d (τ_cd(+1) − τ_cd(−1))/(x₊ − x₋)
+// − σ_s (m_c − ρ0 U∞_c); fx is the line buffer of F_cx, fz the stored F_cz; F_cy = m_c u_y +
+// p δ_cy is formed at the stencil points (its rows are in cache, and storing it would cost
+// memory traffic).
+template <bool kViscous, int kC>
+[[gnu::noinline]] TPN_ROW_KERNEL void MomentumRow(
+    std::size_t n, std::ptrdiff_t sy, std::ptrdiff_t sz, double rho0, double kappa_over_rho0,
+    double target, double my, double mz, double wy, double wz, const double* __restrict mx,
+    const double* __restrict wx, const double* __restrict fx, const double* __restrict u1,
+    const double* __restrict rho, const double* __restrict fz, const double* __restrict tx,
+    const double* __restrict ty, const double* __restrict tz, const double* __restrict mc,
+    const double* __restrict sigma, double* __restrict out) {
+  const auto fy = [&](std::size_t p, std::ptrdiff_t o) {
+    if constexpr (kC == 1) return mc[p + o] * u1[p + o] + (rho[p + o] - rho0) * kappa_over_rho0;
+    return mc[p + o] * u1[p + o];
+  };
+  for (std::size_t p = 0; p < n; ++p) {
+    double dm = 0.0;
+    dm -= mx[p] * D8At(fx + p, 1);
+    if constexpr (kViscous) dm += wx[p] * (tx[p + 1] - tx[p - 1]);
+    dm -= my * (0.8 * (fy(p, sy) - fy(p, -sy)) - 0.2 * (fy(p, 2 * sy) - fy(p, -2 * sy)) +
+                (4.0 / 105.0) * (fy(p, 3 * sy) - fy(p, -3 * sy)) -
+                (1.0 / 280.0) * (fy(p, 4 * sy) - fy(p, -4 * sy)));
+    if constexpr (kViscous) dm += wy * (ty[p + sy] - ty[p - sy]);
+    dm -= mz * D8At(fz + p, sz);
+    if constexpr (kViscous) dm += wz * (tz[p + sz] - tz[p - sz]);
+    dm -= sigma[p] * (mc[p] - target);
+    out[p] = dm;
+  }
+}
+
+// f̃ = f − (σ/256) Σ_d δ⁸_d f of n cells.
+[[gnu::noinline]] TPN_ROW_KERNEL void FilterRow(std::size_t n, std::ptrdiff_t sy, std::ptrdiff_t sz,
+                                                double w, const double* __restrict f,
+                                                double* __restrict out) {
+  for (std::size_t p = 0; p < n; ++p) {
+    double d8 = 0.0;
+    d8 += Delta8At(f + p, 1);
+    d8 += Delta8At(f + p, sy);
+    d8 += Delta8At(f + p, sz);
+    out[p] = f[p] + w * d8;
+  }
+}
+
+// du ← a du + dt R; u_next = u + b du over n points (a = 0 on the first stage: du = dt R, never
+// 0·du, which would keep a NaN of a failed step).
+[[gnu::noinline]] TPN_ROW_KERNEL void RkRow(std::size_t n, bool first, double a, double b,
+                                            double dt, const double* __restrict r,
+                                            double* __restrict du, const double* __restrict u,
+                                            double* __restrict u_next) {
+  if (first) {
+    for (std::size_t p = 0; p < n; ++p) {
+      du[p] = dt * r[p];
+      u_next[p] = u[p] + b * du[p];
+    }
+  } else {
+    for (std::size_t p = 0; p < n; ++p) {
+      du[p] = a * du[p] + dt * r[p];
+      u_next[p] = u[p] + b * du[p];
+    }
+  }
+}
+
+}  // namespace
+
+void Solver::RkStage(int stage, double dt) {
+  FlowState& q = q_;
+  const double time_s = time_s_ + kRkC[static_cast<std::size_t>(stage)] * dt;
   FillGhosts(q, time_s);
   const auto& air = options_.air;
   const double rho0 = air.density_kg_m3;
   const double kappa_over_rho0 = air.bulk_modulus_Pa / rho0;
   const double mu0 = rho0 * air.kinematic_viscosity_m2_s;
   const auto st = grid_.Strides();
+  const std::ptrdiff_t sy = st[1], sz = st[2];
   const int nx = grid_.Cells(0), ny = grid_.Cells(1), nz = grid_.Cells(2);
+  const auto unx = static_cast<std::size_t>(nx);
   const double* rho = q.density_kg_m3.data();
   const std::array<const double*, 3> m = {
       q.momentum_kg_m2_s[0].data(), q.momentum_kg_m2_s[1].data(), q.momentum_kg_m2_s[2].data()};
   const std::array<double*, 3> vel = {velocity_[0].data(), velocity_[1].data(),
                                       velocity_[2].data()};
-  double* pres = pressure_.data();
+  std::array<double*, 3> flux{};  // F_0z, F_1z, F_2z
+  for (std::size_t c = 0; c < 3; ++c) flux[c] = flux_[c].data();
+  std::array<double*, 6> tau{};
+  for (std::size_t c = 0; c < 6; ++c) tau[c] = stress_[c].data();
 
-  // Primitive variables everywhere (ghosts included).
-  const std::size_t plane = static_cast<std::size_t>(st[2]);
+  // Velocity and the z fluxes everywhere (ghosts included), one padded plane per task.
+  const auto plane = static_cast<std::size_t>(sz);
   ParallelPlanes(0, grid_.Padded(2), [&](int kp) {
-    const std::size_t begin = plane * static_cast<std::size_t>(kp);
-    for (std::size_t p = begin; p < begin + plane; ++p) {
-      const double inv = 1.0 / rho[p];
-      vel[0][p] = m[0][p] * inv;
-      vel[1][p] = m[1][p] * inv;
-      vel[2][p] = m[2][p] * inv;
-      pres[p] = (rho[p] - rho0) * kappa_over_rho0;
-    }
+    const std::size_t b = plane * static_cast<std::size_t>(kp);
+    PrimitiveRow(plane, rho0, kappa_over_rho0, rho + b, m[0] + b, m[1] + b, m[2] + b, vel[0] + b,
+                 vel[1] + b, vel[2] + b, flux[0] + b, flux[1] + b, flux[2] + b);
   });
 
   const auto& ax = grid_.axes[0];
@@ -400,114 +628,103 @@ void Solver::ComputeRhs(FlowState& q, double time_s, FlowState& rhs) {
 
   // Viscous stress at the interior cells and one layer of ghosts around them.
   if (options_.viscous) {
-    const double C = air.smagorinsky_constant;
-    ParallelPlanes(-1, nz + 1, [&](int k) {
+    const bool smagorinsky = air.smagorinsky_constant > 0;
+    const double* l2 = mixing_length2_m2_.data();
+    const double* mx = ax.inverse_metric.data() + G - 1;  // from i = −1
+    const std::size_t n = unx + 2;                        // i = −1 … nx
+    ParallelRows(-1, nz + 1, -1, ny + 1, 10 * n, [&](double* buffer, int j, int k) {
+      std::array<double*, 10> g{};  // the nine gradients and e:e along the row
+      for (std::size_t c = 0; c < 10; ++c) g[c] = buffer + c * n;
       const double mz = az.inverse_metric[static_cast<std::size_t>(k) + G];
-      for (int j = -1; j <= ny; ++j) {
-        const double my = ay.inverse_metric[static_cast<std::size_t>(j) + G];
-        const std::size_t row = grid_.Index(0, j, k);
-        for (int i = -1; i <= nx; ++i) {
-          const std::size_t p = row + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i));
-          const double mx = ax.inverse_metric[static_cast<std::size_t>(i) + G];
-          Eigen::Matrix3d g;  // g(i, j) = ∂u_i/∂x_j
-          for (int c = 0; c < 3; ++c) {
-            g(c, 0) = mx * D4(vel[static_cast<std::size_t>(c)], p, st[0]);
-            g(c, 1) = my * D4(vel[static_cast<std::size_t>(c)], p, st[1]);
-            g(c, 2) = mz * D4(vel[static_cast<std::size_t>(c)], p, st[2]);
-          }
-          double mu = mu0;
-          if (C > 0) {
-            const double sxx = g(0, 0), syy = g(1, 1), szz = g(2, 2);
-            const double sxy = 0.5 * (g(0, 1) + g(1, 0));
-            const double sxz = 0.5 * (g(0, 2) + g(2, 0));
-            const double syz = 0.5 * (g(1, 2) + g(2, 1));
-            const double ee =
-                sxx * sxx + syy * syy + szz * szz + 2.0 * (sxy * sxy + sxz * sxz + syz * syz);
-            mu += std::sqrt(2.0) * rho[p] * mixing_length2_m2_[p] * std::sqrt(ee);  // Eq 4.13
-          }
-          const double div = g(0, 0) + g(1, 1) + g(2, 2);
-          const double lam = -2.0 / 3.0 * mu * div;
-          stress_[0][p] = 2.0 * mu * g(0, 0) + lam;
-          stress_[1][p] = 2.0 * mu * g(1, 1) + lam;
-          stress_[2][p] = 2.0 * mu * g(2, 2) + lam;
-          stress_[3][p] = mu * (g(0, 1) + g(1, 0));
-          stress_[4][p] = mu * (g(0, 2) + g(2, 0));
-          stress_[5][p] = mu * (g(1, 2) + g(2, 1));
-        }
+      const double my = ay.inverse_metric[static_cast<std::size_t>(j) + G];
+      const std::size_t p = grid_.Index(-1, j, k);
+      GradientRow(n, sy, sz, my, mz, mx, vel[0] + p, vel[1] + p, vel[2] + p, g[0], g[1], g[2], g[3],
+                  g[4], g[5], g[6], g[7], g[8], g[9]);
+      const auto row = [&](auto kernel) {
+        kernel(n, mu0, g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], rho + p, l2 + p, g[9],
+               tau[0] + p, tau[1] + p, tau[2] + p, tau[3] + p, tau[4] + p, tau[5] + p);
+      };
+      if (smagorinsky) {
+        for (std::size_t i = 0; i < n; ++i) g[9][i] = std::sqrt(g[9][i]);
+        row(StressRow<true>);
+      } else {
+        row(StressRow<false>);
       }
     });
   }
 
-  // Inviscid fluxes (fourth order), viscous divergence (second order), sponge, sources.
+  // Per row: the right-hand side R of the inviscid fluxes (eighth order), viscous divergence
+  // (second order) and sponge into row buffers, zero at the cells that are not fluid, plus the
+  // sources; then the Runge–Kutta update of the row, written to next_ because the rows around it
+  // still read q. R never goes to memory.
   const Eigen::Vector3d amb = options_.ambient_velocity_m_s;
   const bool viscous = options_.viscous;
-  std::array<const double*, 6> tau{};
-  for (int c = 0; c < 6; ++c)
-    tau[static_cast<std::size_t>(c)] = stress_[static_cast<std::size_t>(c)].data();
-  // τ row d: (τ_d0, τ_d1, τ_d2) as indices into the six components.
-  constexpr int kTau[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
-  ParallelPlanes(0, nz, [&](int k) {
+  // τ row c: (τ_c0, τ_c1, τ_c2) as indices into the six components.
+  constexpr std::size_t kTau[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+  const double* sigma = sponge_rate_1_s_.data();
+  const double* mx = ax.inverse_metric.data() + G;
+  const double* wx = ax.inverse_central_width.data() + G;
+  const CellKind* kind = kind_.data();
+  const double a = kRkA[static_cast<std::size_t>(stage)];
+  const double b = kRkB[static_cast<std::size_t>(stage)];
+  const std::array<const double*, 4> qv = {rho, m[0], m[1], m[2]};
+  const std::array<double*, 4> dqv = {dq_.density_kg_m3.data(), dq_.momentum_kg_m2_s[0].data(),
+                                      dq_.momentum_kg_m2_s[1].data(),
+                                      dq_.momentum_kg_m2_s[2].data()};
+  const std::array<double*, 4> nextv = {
+      next_.density_kg_m3.data(), next_.momentum_kg_m2_s[0].data(),
+      next_.momentum_kg_m2_s[1].data(), next_.momentum_kg_m2_s[2].data()};
+  // Source strengths ρ0 Q(t) at this stage's time, evaluated once.
+  std::vector<double> source_rate(sources_.size(), 0.0);
+  for (std::size_t s = 0; s < sources_.size(); ++s)
+    source_rate[s] = rho0 * (sources_[s].flow_m3_s ? sources_[s].flow_m3_s(time_s) : 0.0);
+  const std::size_t line = unx + 2 * G;
+  ParallelRows(0, nz, 0, ny, 3 * line + 4 * unx, [&](double* scratch, int j, int k) {
+    double* fx = scratch;  // F_cx along the row, ghosts included
+    const std::array<double*, 4> r = {scratch + 3 * line, scratch + 3 * line + unx,
+                                      scratch + 3 * line + 2 * unx, scratch + 3 * line + 3 * unx};
     const double mz = az.inverse_metric[static_cast<std::size_t>(k) + G];
     const double wz = az.inverse_central_width[static_cast<std::size_t>(k) + G];
-    for (int j = 0; j < ny; ++j) {
-      const double my = ay.inverse_metric[static_cast<std::size_t>(j) + G];
-      const double wy = ay.inverse_central_width[static_cast<std::size_t>(j) + G];
-      const std::size_t row = grid_.Index(0, j, k);
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t p = row + static_cast<std::size_t>(i);
-        if (kind_[p] != CellKind::kFluid) {
-          rhs.density_kg_m3[p] = 0.0;
-          for (int d = 0; d < 3; ++d) rhs.momentum_kg_m2_s[static_cast<std::size_t>(d)][p] = 0.0;
-          continue;
-        }
-        const double mx = ax.inverse_metric[static_cast<std::size_t>(i) + G];
-        const double wx = ax.inverse_central_width[static_cast<std::size_t>(i) + G];
-        const std::array<double, 3> metric = {mx, my, mz};
-        const std::array<double, 3> width = {wx, wy, wz};
-        double drho = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const double* md = m[static_cast<std::size_t>(d)];
-          const std::ptrdiff_t s = st[static_cast<std::size_t>(d)];
-          drho -= metric[static_cast<std::size_t>(d)] * D8([&](std::ptrdiff_t o) {
-                    return md[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o * s)];
-                  });
-        }
-        const double sigma = sponge_rate_1_s_[p];
-        drho -= sigma * (rho[p] - rho0);
-        rhs.density_kg_m3[p] = drho;
-        for (int c = 0; c < 3; ++c) {
-          const double* mc = m[static_cast<std::size_t>(c)];
-          double dm = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const std::ptrdiff_t s = st[static_cast<std::size_t>(d)];
-            const double* ud = vel[static_cast<std::size_t>(d)];
-            // Flux F_d of momentum c at p + o·s: m_c u_d + p δ_cd.
-            const auto flux = [&](std::ptrdiff_t o) {
-              const std::size_t q2 =
-                  static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o * s);
-              return mc[q2] * ud[q2] + (c == d ? pres[q2] : 0.0);
-            };
-            const double dflux = D8([&](std::ptrdiff_t o) { return flux(o); });
-            dm -= metric[static_cast<std::size_t>(d)] * dflux;
-            if (viscous) {
-              const double* t = tau[static_cast<std::size_t>(kTau[c][d])];
-              dm += width[static_cast<std::size_t>(d)] *
-                    (t[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + s)] -
-                     t[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) - s)]);
-            }
-          }
-          dm -= sigma * (mc[p] - rho0 * amb[c]);
-          rhs.momentum_kg_m2_s[static_cast<std::size_t>(c)][p] = dm;
-        }
-      }
+    const double my = ay.inverse_metric[static_cast<std::size_t>(j) + G];
+    const double wy = ay.inverse_central_width[static_cast<std::size_t>(j) + G];
+    const std::size_t p = grid_.Index(0, j, k);
+    const std::size_t pg = p - G;  // the row's first ghost
+    FluxXRow(line, rho0, kappa_over_rho0, rho + pg, m[0] + pg, m[1] + pg, m[2] + pg, vel[0] + pg,
+             fx, fx + line, fx + 2 * line);
+    DensityRow(unx, sy, sz, rho0, my, mz, mx, m[0] + p, m[1] + p, m[2] + p, rho + p, sigma + p,
+               r[0]);
+    const auto row = [&](std::size_t c, auto kernel) {
+      kernel(unx, sy, sz, rho0, kappa_over_rho0, rho0 * amb[static_cast<Eigen::Index>(c)], my, mz,
+             wy, wz, mx, wx, fx + c * line + G, vel[1] + p, rho + p, flux[c] + p,
+             tau[kTau[c][0]] + p, tau[kTau[c][1]] + p, tau[kTau[c][2]] + p, m[c] + p, sigma + p,
+             r[c + 1]);
+    };
+    if (viscous) {
+      row(0, MomentumRow<true, 0>);
+      row(1, MomentumRow<true, 1>);
+      row(2, MomentumRow<true, 2>);
+    } else {
+      row(0, MomentumRow<false, 0>);
+      row(1, MomentumRow<false, 1>);
+      row(2, MomentumRow<false, 2>);
     }
+    for (std::size_t i = 0; i < unx; ++i)
+      if (kind[p + i] != CellKind::kFluid)
+        for (double* o : r) o[i] = 0.0;
+    // The sources' cells in this row (their weights are sorted by cell index), source by source.
+    for (std::size_t s = 0; s < sources_.size(); ++s) {
+      const auto& w = source_weights_[s];
+      auto it = std::lower_bound(w.begin(), w.end(), p,
+                                 [](const auto& e, std::size_t idx) { return e.first < idx; });
+      for (; it != w.end() && it->first < p + unx; ++it)
+        if (kind[it->first] == CellKind::kFluid) r[0][it->first - p] += source_rate[s] * it->second;
+    }
+    for (std::size_t v = 0; v < 4; ++v)
+      RkRow(unx, stage == 0, a, b, dt, r[v], dqv[v] + p, qv[v] + p, nextv[v] + p);
   });
-
-  for (std::size_t s = 0; s < sources_.size(); ++s) {
-    const double Q = sources_[s].flow_m3_s ? sources_[s].flow_m3_s(time_s) : 0.0;
-    for (const auto& [idx, g] : source_weights_[s])
-      if (kind_[idx] == CellKind::kFluid) rhs.density_kg_m3[idx] += rho0 * Q * g;
-  }
+  // The stage's result becomes the state; its ghosts are filled before they are next read.
+  std::swap(q_.density_kg_m3, next_.density_kg_m3);
+  for (std::size_t c = 0; c < 3; ++c) std::swap(q_.momentum_kg_m2_s[c], next_.momentum_kg_m2_s[c]);
 }
 
 void Solver::ApplyFilter(FlowState& q) {
@@ -515,48 +732,32 @@ void Solver::ApplyFilter(FlowState& q) {
   if (sigma <= 0) return;
   FillGhosts(q, time_s_);
   const auto st = grid_.Strides();
-  const int nx = grid_.Cells(0), ny = grid_.Cells(1), nz = grid_.Cells(2);
+  const int ny = grid_.Cells(1), nz = grid_.Cells(2);
+  const auto nx = static_cast<std::size_t>(grid_.Cells(0));
   // f̃ = f − (σ/256) Σ_d δ⁸_d f: the symbol 1 − σ Σ_d sin⁸(k_d h/2) damps the odd–even mode by
   // 1 − σ per direction and a wave at 10 cells per wavelength by σ·8.3·10⁻⁵.
   const double w = -sigma / 256.0;
-  std::array<std::vector<double>*, 4> fields = {&q.density_kg_m3, &q.momentum_kg_m2_s[0],
-                                                &q.momentum_kg_m2_s[1], &q.momentum_kg_m2_s[2]};
-  std::array<std::vector<double>*, 4> out = {&scratch_.density_kg_m3, &scratch_.momentum_kg_m2_s[0],
-                                             &scratch_.momentum_kg_m2_s[1],
-                                             &scratch_.momentum_kg_m2_s[2]};
-  for (int v = 0; v < 4; ++v) {
-    const double* f = fields[static_cast<std::size_t>(v)]->data();
-    double* o = out[static_cast<std::size_t>(v)]->data();
-    ParallelPlanes(0, nz, [&](int k) {
-      for (int j = 0; j < ny; ++j) {
-        const std::size_t row = grid_.Index(0, j, k);
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t p = row + static_cast<std::size_t>(i);
-          double d8 = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const std::ptrdiff_t s = st[static_cast<std::size_t>(d)];
-            const auto at = [&](std::ptrdiff_t o2) {
-              return f[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o2 * s)];
-            };
-            d8 += (at(-4) + at(4)) - 8.0 * (at(-3) + at(3)) + 28.0 * (at(-2) + at(2)) -
-                  56.0 * (at(-1) + at(1)) + 70.0 * f[p];
-          }
-          o[p] = kind_[p] == CellKind::kFluid ? f[p] + w * d8 : f[p];
-        }
-      }
-    });
-  }
-  for (int v = 0; v < 4; ++v) {
-    double* f = fields[static_cast<std::size_t>(v)]->data();
-    const double* o = out[static_cast<std::size_t>(v)]->data();
-    ParallelPlanes(0, nz, [&](int k) {
-      for (int j = 0; j < ny; ++j) {
-        const std::size_t row = grid_.Index(0, j, k);
-        for (int i = 0; i < nx; ++i)
-          f[row + static_cast<std::size_t>(i)] = o[row + static_cast<std::size_t>(i)];
-      }
-    });
-  }
+  const std::array<double*, 4> fields = {q.density_kg_m3.data(), q.momentum_kg_m2_s[0].data(),
+                                         q.momentum_kg_m2_s[1].data(),
+                                         q.momentum_kg_m2_s[2].data()};
+  const std::array<double*, 4> out = {
+      scratch_.density_kg_m3.data(), scratch_.momentum_kg_m2_s[0].data(),
+      scratch_.momentum_kg_m2_s[1].data(), scratch_.momentum_kg_m2_s[2].data()};
+  const CellKind* kind = kind_.data();
+  // All four fields row by row; the cells that are not fluid keep their values.
+  ParallelRows(0, nz, 0, ny, 0, [&](double*, int j, int k) {
+    const std::size_t p = grid_.Index(0, j, k);
+    for (std::size_t v = 0; v < 4; ++v) FilterRow(nx, st[1], st[2], w, fields[v] + p, out[v] + p);
+    for (std::size_t i = 0; i < nx; ++i)
+      if (kind[p + i] != CellKind::kFluid)
+        for (std::size_t v = 0; v < 4; ++v) out[v][p + i] = fields[v][p + i];
+  });
+  ParallelPlanes(0, nz, [&](int k) {
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t p = grid_.Index(0, j, k);
+      for (std::size_t v = 0; v < 4; ++v) std::copy(out[v] + p, out[v] + p + nx, fields[v] + p);
+    }
+  });
 }
 
 double Solver::StableStep() const {
@@ -588,50 +789,57 @@ void Solver::Step(double dt) {
   if (!(dt > 0 && std::isfinite(dt)))
     throw core::NumericalError(
         fmt::format("air step at t = {:.6g} s: time step {} s is not positive", time_s_, dt));
-  last_good_ = q_;  // kept if this step fails
-  for (int s = 0; s < 5; ++s) {
-    ComputeRhs(q_, time_s_ + kRkC[static_cast<std::size_t>(s)] * dt, rhs_);
-    const double a = kRkA[static_cast<std::size_t>(s)];
-    const double b = kRkB[static_cast<std::size_t>(s)];
-    std::array<std::vector<double>*, 4> qv = {&q_.density_kg_m3, &q_.momentum_kg_m2_s[0],
-                                              &q_.momentum_kg_m2_s[1], &q_.momentum_kg_m2_s[2]};
-    std::array<std::vector<double>*, 4> dv = {&dq_.density_kg_m3, &dq_.momentum_kg_m2_s[0],
-                                              &dq_.momentum_kg_m2_s[1], &dq_.momentum_kg_m2_s[2]};
-    std::array<std::vector<double>*, 4> rv = {&rhs_.density_kg_m3, &rhs_.momentum_kg_m2_s[0],
-                                              &rhs_.momentum_kg_m2_s[1], &rhs_.momentum_kg_m2_s[2]};
+  // Keep the state in case this step fails: a parallel copy of whole padded planes (a tenth of
+  // the step's memory traffic; the stages themselves overwrite q in place).
+  if (last_good_.density_kg_m3.size() != q_.density_kg_m3.size()) {
+    last_good_ = q_;
+  } else {
     const std::size_t plane = static_cast<std::size_t>(grid_.Strides()[2]);
-    ParallelPlanes(kGhost, grid_.Cells(2) + kGhost, [&](int kp) {
-      const std::size_t begin = plane * static_cast<std::size_t>(kp);
-      for (int v = 0; v < 4; ++v) {
-        double* qq = qv[static_cast<std::size_t>(v)]->data();
-        double* dd = dv[static_cast<std::size_t>(v)]->data();
-        const double* rr = rv[static_cast<std::size_t>(v)]->data();
-        if (s == 0) {  // A_0 = 0: du = dt·R (never 0·du, which would keep a NaN of a failed step)
-          for (std::size_t p = begin; p < begin + plane; ++p) dd[p] = dt * rr[p];
-        } else {
-          for (std::size_t p = begin; p < begin + plane; ++p) dd[p] = a * dd[p] + dt * rr[p];
-        }
-        for (std::size_t p = begin; p < begin + plane; ++p) qq[p] += b * dd[p];
-      }
+    ParallelPlanes(0, grid_.Padded(2), [&](int kp) {
+      const std::size_t b = plane * static_cast<std::size_t>(kp);
+      std::copy_n(q_.density_kg_m3.data() + b, plane, last_good_.density_kg_m3.data() + b);
+      for (std::size_t c = 0; c < 3; ++c)
+        std::copy_n(q_.momentum_kg_m2_s[c].data() + b, plane,
+                    last_good_.momentum_kg_m2_s[c].data() + b);
     });
   }
-  ApplyFilter(q_);
-  // Non-finite values anywhere in the fluid: restore the last good state and stop.
+  for (int s = 0; s < 5; ++s) RkStage(s, dt);
+  if (options_.filter_strength > 0)
+    ApplyFilter(q_);  // fills the ghosts of the new state first
+  else
+    FillGhosts(q_, time_s_ + dt);  // the ghosts of the last stage's output are stale
+  // Non-finite values anywhere in the fluid: restore the last good state and stop. Each plane
+  // finds its first bad cell in parallel; the first plane with one names the cell.
   const double* rho = q_.density_kg_m3.data();
-  for (int k = 0; k < grid_.Cells(2); ++k)
-    for (int j = 0; j < grid_.Cells(1); ++j)
-      for (int i = 0; i < grid_.Cells(0); ++i) {
-        const std::size_t p = grid_.Index(i, j, k);
-        if (std::isfinite(rho[p]) && rho[p] > 0) continue;
-        q_ = last_good_;
-        const Eigen::Vector3d x(grid_.axes[0].Centre_m(i), grid_.axes[1].Centre_m(j),
-                                grid_.axes[2].Centre_m(k));
-        throw core::NumericalError(fmt::format(
-            "air step at t = {:.6g} s (dt = {:.3g} s): density {} at cell ({}, {}, {}) = "
-            "({:.4f}, {:.4f}, {:.4f}) m; likely cause: a time step above the Courant bound "
-            "(stable step {:.3g} s) or an under-resolved shear layer; the last good state is kept",
-            time_s_, dt, rho[p], i, j, k, x[0], x[1], x[2], StableStep()));
-      }
+  const int nx = grid_.Cells(0), ny = grid_.Cells(1), nz = grid_.Cells(2);
+  std::vector<int> first_bad(static_cast<std::size_t>(nz), -1);  // j·nx + i, or −1
+  ParallelPlanes(0, nz, [&](int k) {
+    for (int j = 0; j < ny; ++j) {
+      const double* r = rho + grid_.Index(0, j, k);
+      bool good = true;
+      for (int i = 0; i < nx; ++i) good &= std::isfinite(r[i]) && r[i] > 0;
+      if (good) continue;
+      for (int i = 0; i < nx; ++i)
+        if (!(std::isfinite(r[i]) && r[i] > 0)) {
+          first_bad[static_cast<std::size_t>(k)] = j * nx + i;
+          return;
+        }
+    }
+  });
+  for (int k = 0; k < nz; ++k) {
+    const int bad = first_bad[static_cast<std::size_t>(k)];
+    if (bad < 0) continue;
+    const int i = bad % nx, j = bad / nx;
+    const double value = rho[grid_.Index(i, j, k)];
+    q_ = last_good_;
+    const Eigen::Vector3d x(grid_.axes[0].Centre_m(i), grid_.axes[1].Centre_m(j),
+                            grid_.axes[2].Centre_m(k));
+    throw core::NumericalError(fmt::format(
+        "air step at t = {:.6g} s (dt = {:.3g} s): density {} at cell ({}, {}, {}) = "
+        "({:.4f}, {:.4f}, {:.4f}) m; likely cause: a time step above the Courant bound "
+        "(stable step {:.3g} s) or an under-resolved shear layer; the last good state is kept",
+        time_s_, dt, value, i, j, k, x[0], x[1], x[2], StableStep()));
+  }
   time_s_ += dt;
 }
 

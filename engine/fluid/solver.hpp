@@ -158,14 +158,16 @@ class Solver {
   void FillGhosts(FlowState& q, double time_s);
 
  private:
-  void ComputeRhs(FlowState& q, double time_s, FlowState& rhs);
+  // Runge–Kutta stage `stage` (0 … 4) of a step of dt: fills the ghosts of q_, evaluates the
+  // right-hand side row by row and updates dq_ and q_ (through next_, then swapped).
+  void RkStage(int stage, double dt);
   void ApplyFilter(FlowState& q);
   void FillFace(FlowState& q, int face) const;
   void UpdateMixingLength();
 
   Grid grid_;
   SolverOptions options_;
-  FlowState q_, dq_, rhs_, scratch_, last_good_;
+  FlowState q_, dq_, next_, scratch_, last_good_;  // next_: the output of an RK stage
   std::vector<CellKind> kind_;
   std::vector<double> sponge_rate_1_s_;  // per padded cell
   std::vector<double> wall_distance_m_;
@@ -177,6 +179,9 @@ class Solver {
   std::array<std::vector<double>, 3> velocity_;
   std::vector<double> pressure_;
   std::array<std::vector<double>, 6> stress_;
+  // The momentum fluxes F_cz = m_c u_z + p δ_cz (those along x are formed per row in line
+  // buffers, those along y at the stencil points).
+  std::array<std::vector<double>, 3> flux_;
   GhostFill ghost_fill_;
   double time_s_ = 0.0;
 };

@@ -1,8 +1,10 @@
 // Pieces of the air solver: steady states it must keep exactly, the boundary ghosts,
 // conservation in a closed box, the sponge, fault handling.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "fluid/solver.hpp"
@@ -86,6 +88,36 @@ TEST(Solver, NonFiniteStateIsReportedAndTheLastGoodStateKept) {
   EXPECT_EQ(s.Time_s(), t0);
   EXPECT_TRUE(std::isnan(s.state().density_kg_m3[s.grid().Index(3, 3, 3)]));  // restored as it was
   EXPECT_THROW(s.Step(-1.0), core::NumericalError);
+}
+
+TEST(Solver, OneAndTwoThreadsGiveBitIdenticalStates) {
+  // Every cell's update is computed from the same operands in the same order whatever the split
+  // into tasks, so the state does not depend on the thread count (no reductions across tasks).
+  const auto run = [](std::size_t threads) {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
+    SolverOptions o;
+    o.faces[4].kind = BoundaryKind::kWall;
+    o.faces[4].wall_velocity = [](const Eigen::Vector3d&) { return Eigen::Vector3d(-19.4, 0, 0); };
+    o.faces[1].sponge_thickness_m = 0.03;
+    o.faces[5].sponge_thickness_m = 0.03;
+    Solver s(MakeGrid(UniformAxis(0, 0.1, 14), UniformAxis(0, 0.08, 12), UniformAxis(0, 0.1, 20)),
+             o);
+    s.SetState([](const Eigen::Vector3d& x, double* p, Eigen::Vector3d* u) {
+      *p = 200.0 * std::exp(-(x - Eigen::Vector3d(0.05, 0.04, 0.05)).squaredNorm() / 2e-4);
+      *u = Eigen::Vector3d(-19.4 * std::exp(-x[2] / 0.01), 2.0 * std::sin(60 * x[0]), 0.0);
+    });
+    const double dt = s.StableStep();
+    for (int n = 0; n < 10; ++n) s.Step(dt);
+    return s.state();
+  };
+  const FlowState a = run(1);
+  const FlowState b = run(2);
+  const auto same_bits = [](const std::vector<double>& x, const std::vector<double>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0;
+  };
+  EXPECT_TRUE(same_bits(a.density_kg_m3, b.density_kg_m3));
+  for (std::size_t c = 0; c < 3; ++c)
+    EXPECT_TRUE(same_bits(a.momentum_kg_m2_s[c], b.momentum_kg_m2_s[c]));
 }
 
 TEST(Solver, RejectsPeriodicMismatch) {
