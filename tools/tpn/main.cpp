@@ -1,6 +1,6 @@
 // tpn — tire-pavement noise simulator, command line.
-// Exit status: 0 success, 2 bad input (case file, record, options), 3 numerical trouble,
-// 4 internal error.
+// Exit status: 0 success, 1 a verification check failed (`tpn verify`), 2 bad input (case file,
+// record, options), 3 numerical trouble, 4 internal error.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -21,8 +21,9 @@ int RunTpn(int argc, char** argv) {
       "spectrum and overall dB(A) of a pressure record), `mesh` (the tire's shell mesh),\n"
       "`modes` (natural modes of the inflated tire on its rim), `frf` (its point\n"
       "mobility at the crown), `footprint` (static contact patches under load), `roll`\n"
-      "(the rolling tire in time: forces, tread motion) and `air` (the air around the rigid\n"
-      "rolling tire: probes, spectra, SPL map)."};
+      "(the rolling tire in time: forces, tread motion), `air` (the air around the rigid\n"
+      "rolling tire: probes, spectra, SPL map) and `verify acoustics` (the air solver against\n"
+      "analytic references)."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
@@ -38,6 +39,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddFootprintCommand);
   add(tpn::cli::AddRollCommand);
   add(tpn::cli::AddAirCommand);
+  add(tpn::cli::AddVerifyCommand);
 
   try {
     app.parse(argc, argv);

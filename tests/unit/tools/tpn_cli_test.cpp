@@ -498,4 +498,67 @@ TEST(TpnCli, FrfDirectCoversTheWholeBandAndAgreesWithTheModalSumWellBelowItsTopM
   EXPECT_GE(compared, 15);
 }
 
+// The data lines of verify_acoustics.csv ending in ",true" and in anything else.
+std::pair<int, int> PassedAndFailedRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "case,quantity,computed,reference,error,error_unit,tolerance,passed");
+  int passed = 0, failed = 0;
+  while (std::getline(in, line)) {
+    if (line.ends_with(",true")) {
+      ++passed;
+    } else {
+      ADD_FAILURE() << "failed check: " << line;
+      ++failed;
+    }
+  }
+  return {passed, failed};
+}
+
+TEST(TpnCli, VerifyAcousticsQuickPassesEveryCheckAndWritesCsvAndSummary) {
+  // The whole quick preset (the sizes of tests/verification/fluid, ≈ 10 s on two cores): every
+  // check within the tests' tolerances, one CSV row and one summary row per check.
+  Scratch s("verify_acoustics");
+  const CommandResult run = Tpn("verify acoustics --preset quick --out v", s.dir());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("[1/6] Tam pulse, 10, 20 cells per wavelength"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("L2 order, 10->20 ppw"), std::string::npos) << run.out;
+  const auto [passed, failed] = PassedAndFailedRows(s.dir() / "v/verify_acoustics.csv");
+  EXPECT_EQ(failed, 0);
+  // Pulse 2 peaks + order, sponge 2, ground monopole 3 receivers × 4 tones, sphere 4 tones,
+  // Taylor–Green 1, Smagorinsky 2.
+  EXPECT_EQ(passed, 24);
+  std::ifstream in(s.dir() / "v/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["preset"], "quick");
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_EQ(j["rows"].size(), 24U);
+  EXPECT_EQ(j["cases"].size(), 6U);
+  EXPECT_GT(j["total_seconds"].get<double>(), 0.0);
+  EXPECT_FALSE(j["tpn_version"].get<std::string>().empty());
+}
+
+TEST(TpnCli, VerifyRejectsUnknownTargetsPresetsAndCasesWithExitTwo) {
+  Scratch s("verify_bad");
+  const CommandResult what = Tpn("verify nonsense", s.dir());
+  EXPECT_EQ(what.status, 2);
+  EXPECT_NE(what.err.find("nonsense"), std::string::npos) << what.err;
+  EXPECT_NE(what.err.find("accepted: acoustics"), std::string::npos) << what.err;
+  const CommandResult preset = Tpn("verify acoustics --preset fine", s.dir());
+  EXPECT_EQ(preset.status, 2);
+  EXPECT_NE(preset.err.find("quick or standard"), std::string::npos) << preset.err;
+  const CommandResult only = Tpn("verify acoustics --only pulse,vortex", s.dir());
+  EXPECT_EQ(only.status, 2);
+  EXPECT_NE(only.err.find("'--only' = vortex"), std::string::npos) << only.err;
+  EXPECT_NE(only.err.find("taylor-green"), std::string::npos) << only.err;
+  EXPECT_EQ(Tpn("verify", s.dir()).status, 2);
+  EXPECT_FALSE(fs::exists(s.dir() / "results"));  // nothing run, nothing written
+  // --only runs the named cases alone.
+  const CommandResult smagorinsky = Tpn("verify acoustics --only smagorinsky --out v", s.dir());
+  EXPECT_EQ(smagorinsky.status, 0) << smagorinsky.err;
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_acoustics.csv"), std::make_pair(2, 0));
+}
+
 }  // namespace
