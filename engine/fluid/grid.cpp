@@ -105,6 +105,10 @@ Axis UniformAxis(double lower_m, double upper_m, int cells, bool periodic) {
   return MakeAxis(std::move(faces), periodic);
 }
 
+namespace {
+constexpr double kGrowthRampCells = 6.0;
+}  // namespace
+
 Axis GradedAxis(double inner_lower_m, double inner_upper_m, double h_m, double lower_layer_m,
                 double upper_layer_m, double growth) {
   if (!(inner_upper_m > inner_lower_m) || !(h_m > 0) || !(lower_layer_m >= 0) ||
@@ -114,7 +118,8 @@ Axis GradedAxis(double inner_lower_m, double inner_upper_m, double h_m, double l
         fmt::format("[{}, {}] m, h = {} m, layers {} and {} m, growth {}", inner_lower_m,
                     inner_upper_m, h_m, lower_layer_m, upper_layer_m, growth),
         "invalid axis", "upper > lower, h > 0, layers ≥ 0, growth 1 to 1.5"));
-  const int n = std::max(1, static_cast<int>(std::ceil((inner_upper_m - inner_lower_m) / h_m - 1e-9)));
+  const int n =
+      std::max(1, static_cast<int>(std::ceil((inner_upper_m - inner_lower_m) / h_m - 1e-9)));
   const double h = (inner_upper_m - inner_lower_m) / n;
   // Layer widths outward from the interior: h·g, h·g², …, the last one ending on the outer face
   // (merged into its neighbour when it would be thinner than half of it).
@@ -122,7 +127,10 @@ Axis GradedAxis(double inner_lower_m, double inner_upper_m, double h_m, double l
     std::vector<double> widths;
     double used = 0.0, w = h;
     while (used < thickness - 1e-12 * thickness) {
-      w *= growth;
+      // The growth ramps up over the first cells: a sudden change of the stretching rate is a
+      // kink in x(ξ) that reflects short waves.
+      w *= 1.0 + (growth - 1.0) *
+                     std::min(1.0, static_cast<double>(widths.size() + 1) / kGrowthRampCells);
       const double rest = thickness - used;
       if (rest < 1.5 * w) {  // the last cell: between ½ and 1½ of the next width, or merged
         if (rest >= 0.5 * w || widths.empty())

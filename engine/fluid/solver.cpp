@@ -129,6 +129,7 @@ Solver::Solver(Grid grid, SolverOptions options)
 
   const double c = options_.air.SoundSpeed_m_s();
   sponge_rate_1_s_.assign(n, 0.0);
+  filter_ratio_.assign(n, 1.0);
   wall_distance_m_.assign(n, std::numeric_limits<double>::infinity());
   for (int k = -kGhost; k < grid_.Cells(2) + kGhost; ++k)
     for (int j = -kGhost; j < grid_.Cells(1) + kGhost; ++j)
@@ -136,6 +137,7 @@ Solver::Solver(Grid grid, SolverOptions options)
         const std::array<double, 3> x = {grid_.axes[0].Centre_m(i), grid_.axes[1].Centre_m(j),
                                          grid_.axes[2].Centre_m(k)};
         const std::size_t p = grid_.Index(i, j, k);
+        double extra = 0.0;
         for (int f = 0; f < 6; ++f) {
           const auto& b = options_.faces[static_cast<std::size_t>(f)];
           const auto& ax = grid_.axes[static_cast<std::size_t>(f / 2)];
@@ -148,8 +150,11 @@ Solver::Solver(Grid grid, SolverOptions options)
             const double rate = b.sponge_rate_1_s > 0 ? b.sponge_rate_1_s : 5.0 * c / L;
             const double s = std::min(1.0, (L - d) / L);
             sponge_rate_1_s_[p] += rate * s * s;
+            extra = std::max(extra, options_.sponge_filter_strength * s * s);
           }
         }
+        const double sigma = options_.filter_strength;
+        if (sigma > 0) filter_ratio_[p] = std::min(sigma + extra, 0.5) / sigma;
       }
   UpdateMixingLength();
 
@@ -748,6 +753,12 @@ void Solver::ApplyFilter(FlowState& q) {
   ParallelRows(0, nz, 0, ny, 0, [&](double*, int j, int k) {
     const std::size_t p = grid_.Index(0, j, k);
     for (std::size_t v = 0; v < 4; ++v) FilterRow(nx, st[1], st[2], w, fields[v] + p, out[v] + p);
+    // The sponge's stronger filter: the same correction scaled by the local strength ratio.
+    const double* ratio = filter_ratio_.data() + p;
+    if (std::any_of(ratio, ratio + nx, [](double r) { return r != 1.0; }))
+      for (std::size_t v = 0; v < 4; ++v)
+        for (std::size_t i = 0; i < nx; ++i)
+          out[v][p + i] = fields[v][p + i] + ratio[i] * (out[v][p + i] - fields[v][p + i]);
     for (std::size_t i = 0; i < nx; ++i)
       if (kind[p + i] != CellKind::kFluid)
         for (std::size_t v = 0; v < 4; ++v) out[v][p + i] = fields[v][p + i];

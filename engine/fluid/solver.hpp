@@ -82,6 +82,11 @@ struct SolverOptions {
   // Filter strength σ ∈ [0, 0.5]: the grid-scale (odd–even) mode is reduced by the factor 1 − σ
   // per step and direction, a wave at 10 cells per wavelength by σ·sin⁸(π/10) = 4·10⁻⁶.
   double filter_strength = 0.05;
+  // Extra filter strength in the sponge layers, rising as (d/L)² to this value at the outer
+  // face (the total capped at 0.5; no effect when filter_strength = 0). Stretched sponge cells
+  // reflect the short waves of a pulse before the relaxation can damp them (3.7 % echo at a growth
+  // of 1.1, 9 % at 1.2, with no extra filtering); filtering them as they enter removes that echo.
+  double sponge_filter_strength = 0.45;
   bool viscous = true;  // false: Euler equations (verification of the acoustics)
 
   bool IsValid(std::string* why) const;
@@ -170,6 +175,7 @@ class Solver {
   FlowState q_, dq_, next_, scratch_, last_good_;  // next_: the output of an RK stage
   std::vector<CellKind> kind_;
   std::vector<double> sponge_rate_1_s_;  // per padded cell
+  std::vector<double> filter_ratio_;     // per padded cell: local filter strength / σ
   std::vector<double> wall_distance_m_;
   std::vector<double> mixing_length2_m2_;
   std::array<std::vector<Eigen::Vector3d>, 6> wall_velocity_;  // per face point, kWall faces
