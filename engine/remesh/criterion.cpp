@@ -32,6 +32,9 @@ std::optional<core::InputErrorInfo> CheckRefinement(const AxisRefinementOptions&
   if (!(std::isfinite(o.max_growth_ratio) && o.max_growth_ratio > 1))
     return core::ValueError("max_growth_ratio", o.max_growth_ratio,
                             "the growth ratio must be finite and > 1", "> 1, e.g. 1.2");
+  if (o.growth_ramp_cells < 0)
+    return core::ValueError("growth_ramp_cells", o.growth_ramp_cells,
+                            "the ramp length must be >= 0", ">= 0 cells, e.g. 6 (0 = abrupt)");
   for (std::size_t n = 0; n < o.caps.size(); ++n) {
     const SpacingCap& cap = o.caps[n];
     const std::string key = fmt::format("caps[{}]", n);
@@ -172,10 +175,9 @@ bool RespectsUpperBounds(const std::vector<double>& faces, const AxisRefinementO
   return true;
 }
 
-// Step 4 of AdaptAxes: march x_{i+1} = x_i + h(x_i), round the count, rescale onto [a, b].
-std::vector<double> MarchFaces(std::span<const double> old_faces, const Spacing& h,
-                               const AxisRefinementOptions& options, int axis) {
-  const double a = old_faces.front(), b = old_faces.back();
+// Throws unless marching h over [a, b] stays below kMaxCellsPerAxis cells (the ramped march too:
+// its widths are never below the smallest of h).
+void CheckCellBound(const Spacing& h, double a, double b, int axis) {
   const double h_low = *std::min_element(h.h.begin(), h.h.end());
   if ((b - a) / h_low > kMaxCellsPerAxis) {
     core::InputErrorInfo info = core::ValueError(
@@ -184,6 +186,13 @@ std::vector<double> MarchFaces(std::span<const double> old_faces, const Spacing&
         fmt::format(">= {:g} (m) for this box", (b - a) / kMaxCellsPerAxis));
     throw core::InputError(info);
   }
+}
+
+// Step 4 of AdaptAxes: march x_{i+1} = x_i + h(x_i), round the count, rescale onto [a, b].
+std::vector<double> MarchFaces(std::span<const double> old_faces, const Spacing& h,
+                               const AxisRefinementOptions& options, int axis) {
+  const double a = old_faces.front(), b = old_faces.back();
+  CheckCellBound(h, a, b, axis);
   std::size_t k = 0;
   auto spacing = [&](double x) {
     while (k + 1 < h.x.size() && h.x[k + 1] <= x) ++k;
@@ -217,9 +226,144 @@ std::vector<double> MarchFaces(std::span<const double> old_faces, const Spacing&
   return scaled(x.size(), x.back() + step);
 }
 
+// Evaluates a Spacing at increasing x with a moving cursor (constant beyond the ends).
+class SpacingCursor {
+ public:
+  explicit SpacingCursor(const Spacing& h) : h_(h) {}
+  double operator()(double x) {
+    while (k_ + 1 < h_.x.size() && h_.x[k_ + 1] <= x) ++k_;
+    if (k_ + 1 >= h_.x.size() || x < h_.x[k_]) return x < h_.x.front() ? h_.h.front() : h_.h.back();
+    const double t = (x - h_.x[k_]) / (h_.x[k_ + 1] - h_.x[k_]);
+    return h_.h[k_] + t * (h_.h[k_ + 1] - h_.h[k_]);
+  }
+
+ private:
+  const Spacing& h_;
+  std::size_t k_ = 0;
+};
+
+// Faces a + Σ widths scaled about a so that the last one lands exactly on b.
+std::vector<double> ScaledFaces(const std::vector<double>& widths, double a, double b) {
+  std::vector<double> f{a};
+  for (double w : widths) f.push_back(f.back() + w);
+  const double scale = (b - a) / (f.back() - a);
+  for (double& v : f) v = a + scale * (v - a);
+  f.front() = a;
+  f.back() = b;
+  return f;
+}
+
+// The ramped growth limit (AxisRefinementOptions::growth_ramp_cells): the largest ratio of a
+// cell's width to its predecessor's, given the predecessor's own ratio q (1 for the first cell).
+// Out of non-growth (q ≤ 1) it is 1 + δ, then rises by δ = (r − 1)/ramp per cell up to r: the
+// ratios of cell n after a plateau are 1 + (r − 1) min(1, n/ramp), as fluid::GradedAxis.
+double RampLimit(double q, double r, int ramp) {
+  return std::min(r, std::max(q, 1.0) + (r - 1.0) / ramp);
+}
+
+// Lowers widths until every growth ratio obeys RampLimit reading forward and reading backward.
+// A forward pass (each width capped by its already final predecessor) then a backward pass
+// suffice: a backward lowering makes its cell wider than its successor (the cap is ≥ 1), so it
+// only lowers forward ratios that are already below 1, and the forward limit of the successor
+// (max(q, 1) + δ with the lowered q < 1 replaced by 1) is not tightened — likewise the other way.
+void RampWidths(std::vector<double>& w, double r, int ramp) {
+  double q = 1;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    w[i] = std::min(w[i], w[i - 1] * RampLimit(q, r, ramp));
+    q = w[i] / w[i - 1];
+  }
+  q = 1;
+  for (std::size_t i = w.size() - 1; i-- > 0;) {
+    w[i] = std::min(w[i], w[i + 1] * RampLimit(q, r, ramp));
+    q = w[i] / w[i + 1];
+  }
+}
+
+double SumInOrder(const std::vector<double>& w) {
+  double s = 0;
+  for (double v : w) s += v;
+  return s;
+}
+
+// Step 4 with the growth ramp (growth_ramp_cells > 0). The forward march caps each width by
+// h(x), by the ramped growth over its predecessor, and by B(x): the widths of a mirrored march
+// from the box end with the ramp on growth towards the box start (the look-ahead that makes the
+// cells shrink gradually into a refined region or a plateau). B is sampled at the left faces of
+// its cells, as the forward march samples h, so where B binds the forward cells follow the
+// mirrored ones. RampWidths then enforces both ramps exactly on the index sequence (it lowers only
+// the few cells where the forward cells fall out of phase with B's). The march continues until
+// the ramped widths reach the box end; the count is rounded as in MarchFaces.
+std::vector<double> MarchFacesRamped(std::span<const double> old_faces, const Spacing& h,
+                                     const AxisRefinementOptions& options, int axis) {
+  const double a = old_faces.front(), b = old_faces.back(), length = b - a;
+  CheckCellBound(h, a, b, axis);
+  const double r = options.max_growth_ratio;
+  const int ramp = options.growth_ramp_cells;
+  // The mirrored march from b: cell j ends at y_j and has width v_j = min(h(y_j), ramped v_{j−1}).
+  Spacing back;
+  {
+    std::vector<double> y{b}, v;
+    double p = 1;
+    // h at decreasing y: a cursor moving backwards.
+    std::size_t k = h.x.size() - 1;
+    auto at = [&](double x) {
+      while (k > 0 && h.x[k] > x) --k;
+      if (x <= h.x.front()) return h.h.front();
+      if (k + 1 >= h.x.size()) return h.h.back();
+      const double t = (x - h.x[k]) / (h.x[k + 1] - h.x[k]);
+      return h.h[k] + t * (h.h[k + 1] - h.h[k]);
+    };
+    while (y.back() > a) {
+      double w = at(y.back());
+      if (!v.empty()) {
+        w = std::min(w, v.back() * RampLimit(p, r, ramp));
+        p = w / v.back();
+      }
+      v.push_back(w);
+      y.push_back(y.back() - w);
+    }
+    // Nodes (left face of cell j, v_j) in increasing x.
+    for (std::size_t j = v.size(); j-- > 0;) {
+      back.x.push_back(y[j + 1]);
+      back.h.push_back(v[j]);
+    }
+  }
+  SpacingCursor spacing(h), look_ahead(back);
+  std::vector<double> w;
+  double x = a, q = 1;
+  std::vector<double> up;
+  for (;;) {
+    double step = std::min(spacing(x), look_ahead(x));
+    if (!w.empty()) {
+      step = std::min(step, w.back() * RampLimit(q, r, ramp));
+      q = step / w.back();
+    }
+    w.push_back(step);
+    x += step;
+    if (x >= b) {
+      up = w;
+      RampWidths(up, r, ramp);
+      if (SumInOrder(up) >= length) break;
+    }
+  }
+  // Round down (drop the last cell, stretch) when that leaves the smaller gap to the box end and
+  // keeps the upper bounds; otherwise round up (shrink).
+  if (w.size() >= 2) {
+    std::vector<double> down(w.begin(), w.end() - 1);
+    RampWidths(down, r, ramp);
+    if (length - SumInOrder(down) < SumInOrder(up) - length) {
+      std::vector<double> faces = ScaledFaces(down, a, b);
+      if (RespectsUpperBounds(faces, options, axis)) return faces;
+    }
+  }
+  return ScaledFaces(up, a, b);
+}
+
 std::vector<double> AxisFaces(std::span<const double> old_faces, const std::vector<double>& target,
                               const AxisRefinementOptions& options, int axis) {
-  return MarchFaces(old_faces, BuildSpacing(old_faces, target, options, axis), options, axis);
+  const Spacing h = BuildSpacing(old_faces, target, options, axis);
+  if (options.growth_ramp_cells > 0) return MarchFacesRamped(old_faces, h, options, axis);
+  return MarchFaces(old_faces, h, options, axis);
 }
 
 }  // namespace

@@ -138,6 +138,15 @@ struct AxisRefinementOptions {
   // Largest ratio of adjacent cell widths along an axis. > 1. 1.2 keeps the fourth-order stencils
   // of the fluid solver within a few per cent of their uniform-grid accuracy.
   double max_growth_ratio = 1.2;
+  // Number of cells over which the cell-to-cell growth ratio rises from 1 to max_growth_ratio where
+  // the spacing starts to grow (out of a plateau such as a capped λ/10 region, or out of a refined
+  // region), in both directions along the axis. ≥ 0. An abrupt change from uniform cells to growth
+  // r is a kink in x(ξ) that reflects short waves in the fluid solver's high-order differences
+  // (a Tam pulse through a sponge: 9 % echo abrupt at r = 1.2, 3.4 % ramped over six cells, as
+  // fluid::GradedAxis). The ratio of cell n after a non-growing cell is at most
+  // 1 + (r − 1) min(1, n/ramp); in general a growth ratio exceeds the previous one (or 1 if that
+  // was below 1) by at most (r − 1)/ramp. 0 = abrupt, the behaviour before the ramp.
+  int growth_ramp_cells = 6;
   // Intervals where the spacing is capped further (λ/10 rule).
   std::vector<SpacingCap> caps;
 
@@ -157,6 +166,12 @@ struct AxisRefinementOptions {
 //  4. faces by marching x_{i+1} = x_i + h(x_i) from the box start; the count is rounded to the
 //     nearest (rounded up instead when rounding down would stretch cells past h_max or a cap)
 //     and the faces are scaled about the box start so the last one lands exactly on the box end.
+// With growth_ramp_cells > 0 step 4 also caps each width by the ramped growth over its
+// predecessor, and by a look-ahead (a mirrored march from the box end with the ramp on growth
+// towards the box start) so that the cells also shrink gradually into a refined region; a final
+// pass over the widths enforces both ramps exactly. The ramp only lowers widths (the caps and
+// h_max stay respected), never below the smallest of h (h_min, or a cap below it); the march
+// continues until the lowered widths reach the box end.
 // The uniform scale keeps the growth ratios; it changes every width by the same factor, within
 // h/L of 1, so widths lie in [h_min (1 − h_max/L), h_max] and under the caps. Deterministic.
 TensorGrid AdaptAxes(const TensorGrid& old_grid, std::span<const double> preferred_size_m,

@@ -119,6 +119,204 @@ TEST(AdaptAxes, DeterministicAcrossThreadCounts) {
   };
   const TensorGrid one = run(1), two = run(2);
   for (int a = 0; a < 3; ++a) EXPECT_EQ(one.faces_m[a], two.faces_m[a]);  // bit-identical
+  ASSERT_GT(options.growth_ramp_cells, 0);  // the ramped march (the default) is the one tested
+}
+
+// Checks the growth ramp on one axis: reading the widths in `order` (+1 forward, −1 backward),
+// every ratio is ≤ r and exceeds max(previous ratio, 1) by at most (r − 1)/ramp (1e-9 round-off).
+void ExpectRamped(const std::vector<double>& faces, double r, int ramp, int order) {
+  std::vector<double> w = CellWidths(faces);
+  if (order < 0) std::reverse(w.begin(), w.end());
+  const double step = (r - 1) / ramp;
+  double q_prev = 1;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double q = w[i] / w[i - 1];
+    EXPECT_LE(q, r + 1e-9) << "cell " << i << " order " << order;
+    EXPECT_LE(q, std::max(q_prev, 1.0) + step + 1e-9) << "cell " << i << " order " << order;
+    q_prev = q;
+  }
+}
+
+// A 1-D problem (one cell along y and z): x ∈ [0, 1], a λ/10-like cap of 10 mm on [0.35, 0.55]
+// and h_max = 50 mm elsewhere (no refinement: the all-h_max preferred size).
+struct PlateauAxis {
+  TensorGrid old_grid = UniformGrid({0, 0, 0}, {1.0, 0.2, 0.2}, {40, 1, 1});
+  AxisRefinementOptions options;
+  PlateauAxis() {
+    options.h_min_m = 0.004;
+    options.h_max_m = 0.05;
+    options.max_growth_ratio = 1.2;
+    options.caps.push_back({0, 0.35, 0.55, 0.01});
+  }
+  std::vector<double> Faces() const {
+    return AdaptAxes(old_grid, std::vector<double>(40, options.h_max_m), options).faces_m[0];
+  }
+};
+
+TEST(AdaptAxes, GrowthRampsUpOverSixCellsOnBothSidesOfACappedPlateau) {
+  PlateauAxis p;
+  ASSERT_EQ(p.options.growth_ramp_cells, 6);  // the default
+  const std::vector<double> faces = p.Faces();
+  const std::vector<double> w = CellWidths(faces);
+  const double r = 1.2, step = (r - 1) / 6;
+  std::printf("ramped plateau axis, %zu cells; widths (mm) and ratios around the plateau:\n",
+              w.size());
+  for (std::size_t i = 0; i < w.size(); ++i)
+    std::printf("  %2zu x = %.4f  w = %7.3f  %s%.4f\n", i, faces[i], 1e3 * w[i],
+                i ? "w/w_prev = " : "", i ? w[i] / w[i - 1] : 0.0);
+  EXPECT_EQ(faces.front(), 0.0);
+  EXPECT_EQ(faces.back(), 1.0);
+  // Both reading directions: into the plateau the cells shrink as gradually as they grow out.
+  ExpectRamped(faces, r, 6, +1);
+  ExpectRamped(faces, r, 6, -1);
+  // Forward ratios never rise by more than (r − 1)/6 from one cell to the next (the brief's
+  // statement; it includes the cells entering the plateau, whose ratios rise towards 1).
+  for (std::size_t i = 2; i < w.size(); ++i)
+    EXPECT_LE(w[i] / w[i - 1] - w[i - 1] / w[i - 2], step + 1e-9) << "cell " << i;
+  // Caps and h_max exactly (relative round-off 1e-12), the floor h_min (less the rescale).
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_LE(w[i], p.options.h_max_m * (1 + 1e-12));
+    EXPECT_GE(w[i], p.options.h_min_m * (1 - p.options.h_max_m));
+    if (faces[i + 1] > 0.35 && faces[i] < 0.55) {
+      EXPECT_LE(w[i], 0.01 * (1 + 1e-12)) << i;
+    }
+  }
+  // The growth does ramp up to r (is not merely capped lower): somewhere the ratio reaches r.
+  double q_max = 1;
+  for (std::size_t i = 1; i < w.size(); ++i) q_max = std::max(q_max, w[i] / w[i - 1]);
+  EXPECT_GT(q_max, r - 1e-9);
+  // Without the ramp the same axis jumps from ratio 1 to ~1.17 (the kink the ramp removes).
+  p.options.growth_ramp_cells = 0;
+  const std::vector<double> abrupt = CellWidths(p.Faces());
+  double jump = 0;
+  for (std::size_t i = 2; i < abrupt.size(); ++i)
+    jump = std::max(jump, abrupt[i] / abrupt[i - 1] - abrupt[i - 1] / abrupt[i - 2]);
+  EXPECT_GT(jump, 0.1);
+}
+
+TEST(AdaptAxes, RampedAxesRespectCapsAndBoundsOverManyTargets) {
+  const TensorGrid old_grid = UniformGrid({0, 0, 0}, {1.0, 0.6, 0.4}, {40, 30, 20});
+  AxisRefinementOptions options;
+  options.h_min_m = 0.003;
+  options.h_max_m = 0.06;
+  options.caps.push_back({0, 0.1, 0.3, 0.012});
+  options.caps.push_back({1, 0.25, 0.27, 0.008});
+  options.caps.push_back({2, 0.0, 0.05, 0.002});  // below h_min: the cap wins
+  for (const double centre : {0.2, 0.33, 0.61}) {
+    const std::vector<double> f = BumpIndicator(old_grid, {centre, centre / 2, centre / 3}, 0.04);
+    for (const double h_ep : {0.005, 0.02, 0.08}) {
+      const double c = ConstantFromHep(f, h_ep);
+      const TensorGrid g =
+          AdaptAxes(old_grid, PreferredSizes(f, c, options.h_min_m, options.h_max_m), options);
+      for (int a = 0; a < 3; ++a) {
+        const auto& faces = g.faces_m[a];
+        EXPECT_EQ(faces.front(), old_grid.faces_m[a].front());
+        EXPECT_EQ(faces.back(), old_grid.faces_m[a].back());
+        ExpectRamped(faces, options.max_growth_ratio, 6, +1);
+        ExpectRamped(faces, options.max_growth_ratio, 6, -1);
+        for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+          const double w = faces[i + 1] - faces[i];
+          EXPECT_LE(w, options.h_max_m * (1 + 1e-12));
+          for (const SpacingCap& cap : options.caps)
+            if (cap.axis == a && faces[i + 1] > cap.lo_m && faces[i] < cap.hi_m) {
+              EXPECT_LE(w, cap.h_max_m * (1 + 1e-12))
+                  << "axis " << a << " cell " << i << " centre " << centre << " h_ep " << h_ep;
+            }
+          const double floor = a == 2 ? 0.002 : options.h_min_m;
+          EXPECT_GE(w, floor * (1 - options.h_max_m / old_grid.Length(a)));
+        }
+      }
+    }
+  }
+}
+
+TEST(AdaptAxes, NoRampReproducesTheAbruptGrowthFacesExactly) {
+  // Regression: the faces of AdaptAxes before the growth ramp existed (growth_ramp_cells = 0),
+  // recorded bit for bit (hex floats) on a cap plateau and a bump.
+  const std::vector<double> before{0x0p+0,
+                                   0x1.10ddf36191838p-5,
+                                   0x1.f441938835713p-5,
+                                   0x1.58dfa1d4345bap-4,
+                                   0x1.a7d4008c49b8dp-4,
+                                   0x1.e99fa4d05b867p-4,
+                                   0x1.103a01848a838p-3,
+                                   0x1.27127e1c2d23dp-3,
+                                   0x1.3b8989f6b1a75p-3,
+                                   0x1.500095d1362acp-3,
+                                   0x1.6477a1abbaae4p-3,
+                                   0x1.78eead863f31cp-3,
+                                   0x1.8d65b960c3b54p-3,
+                                   0x1.a1dcc53b4838bp-3,
+                                   0x1.b653d115ccbc3p-3,
+                                   0x1.cacadcf0513fbp-3,
+                                   0x1.df41e8cad5c33p-3,
+                                   0x1.f3b8f4a55a46bp-3,
+                                   0x1.0418003fef651p-2,
+                                   0x1.0e53862d31a6dp-2,
+                                   0x1.188f0c1a73e89p-2,
+                                   0x1.22ca9207b62a5p-2,
+                                   0x1.2d0617f4f86c1p-2,
+                                   0x1.37419de23aaddp-2,
+                                   0x1.417d23cf7cef8p-2,
+                                   0x1.4bb8a9bcbf314p-2,
+                                   0x1.55f42faa0173p-2,
+                                   0x1.602fb59743b4cp-2,
+                                   0x1.6a6b3b8485f68p-2,
+                                   0x1.74a6c171c8384p-2,
+                                   0x1.7ee2475f0a7ap-2,
+                                   0x1.891dcd4c4cbbcp-2,
+                                   0x1.935953398efd7p-2,
+                                   0x1.9d94d926d13f3p-2,
+                                   0x1.a7d05f141380fp-2,
+                                   0x1.b20be50155c2bp-2,
+                                   0x1.bc476aee98047p-2,
+                                   0x1.c682f0dbda463p-2,
+                                   0x1.d0be76c91c87fp-2,
+                                   0x1.dbb0a40f1d48ap-2,
+                                   0x1.e875d8e0c8d42p-2,
+                                   0x1.f75bebd5664c4p-2,
+                                   0x1.045ed64eb9ac3p-1,
+                                   0x1.0e8286c36bf33p-1,
+                                   0x1.1a56d4a0e69b7p-1,
+                                   0x1.27b7740e91f8p-1,
+                                   0x1.345de7f29553ep-1,
+                                   0x1.3ee89ddb42cb1p-1,
+                                   0x1.47b18ac7d3591p-1,
+                                   0x1.4f03a58cf67a1p-1,
+                                   0x1.551d668693c04p-1,
+                                   0x1.5a32dcabec256p-1,
+                                   0x1.5e6f69cb0b245p-1,
+                                   0x1.61f734ba4fa38p-1,
+                                   0x1.65473756ca657p-1,
+                                   0x1.689739f345276p-1,
+                                   0x1.6be73c8fbfe95p-1,
+                                   0x1.6f373f2c3aab5p-1,
+                                   0x1.72f9b674b078dp-1,
+                                   0x1.775c96f3e4935p-1,
+                                   0x1.7c7a9cdda15cep-1,
+                                   0x1.8272f918fd9d5p-1,
+                                   0x1.896a0f5e3e933p-1,
+                                   0x1.918a54045fb21p-1,
+                                   0x1.9b054ec63100bp-1,
+                                   0x1.a614c8a84fdc7p-1,
+                                   0x1.b2fc2c301e878p-1,
+                                   0x1.c20a204e8fa46p-1,
+                                   0x1.d39a67c768f0cp-1,
+                                   0x1.e818107f111f3p-1,
+                                   0x1p+0};
+  const TensorGrid old_grid = UniformGrid({0, 0, 0}, {1.0, 0.2, 0.2}, {40, 1, 1});
+  const auto xc = CellCentres(old_grid.faces_m[0]);
+  std::vector<double> f(40);
+  for (int i = 0; i < 40; ++i)
+    f[i] = 0.05 + std::exp(-std::pow(xc[i] - 0.7, 2) / (2 * 0.03 * 0.03));
+  AxisRefinementOptions o;
+  o.h_min_m = 0.004;
+  o.h_max_m = 0.05;
+  o.growth_ramp_cells = 0;
+  o.caps.push_back({0, 0.2, 0.4, 0.01});
+  const double c = ConstantFromHep(f, 0.05);
+  const TensorGrid g = AdaptAxes(old_grid, PreferredSizes(f, c, o.h_min_m, o.h_max_m), o);
+  EXPECT_EQ(g.faces_m[0], before);  // bit-identical
 }
 
 TEST(SearchCellCount, ReachesTwoHundredThousandCellsInAFewIterations) {
@@ -211,6 +409,9 @@ TEST(Validation, BadOptionsAndInputsNameTheField) {
   o = {};
   o.max_growth_ratio = 1.0;
   EXPECT_NE(message(o, h).find("max_growth_ratio"), std::string::npos);
+  o = {};
+  o.growth_ramp_cells = -1;
+  EXPECT_NE(message(o, h).find("growth_ramp_cells"), std::string::npos);
   EXPECT_NE(message({}, std::vector<double>(10, 0.1)).find("preferred_size_m"), std::string::npos);
   CellCountSearchOptions s;
   s.target_cells = 0;
