@@ -302,10 +302,35 @@ Trilinear TrilinearAt(const Grid& g, const Eigen::Vector3d& x) {
 }  // namespace
 
 double Solver::InterpolatePressure_Pa(const Eigen::Vector3d& x_m) const {
-  const Trilinear t = TrilinearAt(grid_, x_m);
+  // Tricubic Lagrange on the four centres around x per axis (non-uniform): trilinear
+  // interpolation loses (kh)²/8 of a wave's amplitude between centres, 5 % at 10 cells per
+  // wavelength; the cubic's error is O((kh)⁴), below 0.2 % there.
+  std::array<int, 3> lo{};
+  std::array<std::array<double, 4>, 3> w{};
+  for (int a = 0; a < 3; ++a) {
+    const auto& ax = grid_.axes[static_cast<std::size_t>(a)];
+    const int i = std::clamp(ax.CentreBelow(x_m[a]), -kGhost + 1, ax.Cells() + kGhost - 3);
+    lo[static_cast<std::size_t>(a)] = i - 1;
+    std::array<double, 4> xs{};
+    for (int m = 0; m < 4; ++m) xs[static_cast<std::size_t>(m)] = ax.Centre_m(i - 1 + m);
+    const double x = std::clamp(x_m[a], xs[1], xs[2]);
+    for (int m = 0; m < 4; ++m) {
+      double l = 1.0;
+      for (int q = 0; q < 4; ++q)
+        if (q != m)
+          l *= (x - xs[static_cast<std::size_t>(q)]) /
+               (xs[static_cast<std::size_t>(m)] - xs[static_cast<std::size_t>(q)]);
+      w[static_cast<std::size_t>(a)][static_cast<std::size_t>(m)] = l;
+    }
+  }
   double p = 0.0;
-  for (int n = 0; n < 8; ++n)
-    p += t.weight[static_cast<std::size_t>(n)] * Pressure_Pa(t.index[static_cast<std::size_t>(n)]);
+  for (int c = 0; c < 4; ++c)
+    for (int b = 0; b < 4; ++b) {
+      const double wbc = w[1][static_cast<std::size_t>(b)] * w[2][static_cast<std::size_t>(c)];
+      for (int a = 0; a < 4; ++a)
+        p += w[0][static_cast<std::size_t>(a)] * wbc *
+             Pressure_Pa(grid_.Index(lo[0] + a, lo[1] + b, lo[2] + c));
+    }
   return p;
 }
 
@@ -349,8 +374,11 @@ void Solver::FillFace(FlowState& q, int face) const {
   double* rho = q.density_kg_m3.data();
   const std::array<double*, 3> mom = {q.momentum_kg_m2_s[0].data(), q.momentum_kg_m2_s[1].data(),
                                       q.momentum_kg_m2_s[2].data()};
-  const bool wall_kind = bc.kind == BoundaryKind::kWall;
-  const int flip = bc.kind == BoundaryKind::kSlip ? a : -1;  // the component that changes sign
+  // A modelled wall fills its ghosts as a slip plane (its shear acts in RkStage).
+  const bool wall_kind = bc.kind == BoundaryKind::kWall && !bc.wall_model;
+  const bool slip_kind =
+      bc.kind == BoundaryKind::kSlip || (bc.kind == BoundaryKind::kWall && bc.wall_model);
+  const int flip = slip_kind ? a : -1;  // the component that changes sign
   // Point (u, v) of the face (padded indices 0 … n1 − 1, 0 … n2 − 1) at layer 0 along the axis.
   const std::ptrdiff_t origin =
       static_cast<std::ptrdiff_t>(grid_.Index(0, 0, 0)) - kGhost * s1 - kGhost * s2;
@@ -724,12 +752,73 @@ void Solver::RkStage(int stage, double dt) {
       for (; it != w.end() && it->first < p + unx; ++it)
         if (kind[it->first] == CellKind::kFluid) r[0][it->first - p] += source_rate[s] * it->second;
     }
+    if (viscous) AddWallShear(j, k, vel, r);
     for (std::size_t v = 0; v < 4; ++v)
       RkRow(unx, stage == 0, a, b, dt, r[v], dqv[v] + p, qv[v] + p, nextv[v] + p);
   });
   // The stage's result becomes the state; its ghosts are filled before they are next read.
   std::swap(q_.density_kg_m3, next_.density_kg_m3);
   for (std::size_t c = 0; c < 3; ++c) std::swap(q_.momentum_kg_m2_s[c], next_.momentum_kg_m2_s[c]);
+}
+
+namespace {
+
+// u_τ² of the law of the wall for the speed u relative to the wall at distance y: laminar
+// (u_τ² = ν u/y) while y⁺ = y u_τ/ν < 11.2, else the log law u/u_τ = ln(E y⁺)/κ by Newton.
+double FrictionVelocitySquared(double u, double y, double nu) {
+  if (u <= 0) return 0.0;
+  constexpr double kappa = 0.41, E = 9.8, y_plus_laminar = 11.2;
+  const double laminar = nu * u / y;
+  if (y * std::sqrt(laminar) / nu < y_plus_laminar) return laminar;
+  double ut = std::sqrt(laminar);  // start above the root; Newton on f = κu/u_τ − ln(E y u_τ/ν)
+  for (int it = 0; it < 30; ++it) {
+    const double f = kappa * u / ut - std::log(E * y * ut / nu);
+    const double df = -kappa * u / (ut * ut) - 1.0 / ut;
+    const double next = std::max(0.5 * ut, ut - f / df);
+    if (std::abs(next - ut) < 1e-12 * ut) {
+      ut = next;
+      break;
+    }
+    ut = next;
+  }
+  return ut * ut;
+}
+
+}  // namespace
+
+void Solver::AddWallShear(int j, int k, const std::array<double*, 3>& vel,
+                          const std::array<double*, 4>& r) const {
+  const int n[3] = {grid_.Cells(0), grid_.Cells(1), grid_.Cells(2)};
+  const double nu = options_.air.kinematic_viscosity_m2_s;
+  const double* rho = q_.density_kg_m3.data();
+  for (int face = 0; face < 6; ++face) {
+    const auto& bc = options_.faces[static_cast<std::size_t>(face)];
+    if (bc.kind != BoundaryKind::kWall || !bc.wall_model) continue;
+    const int a = face / 2;
+    const int layer = face % 2 == 0 ? 0 : n[a] - 1;
+    if ((a == 1 && j != layer) || (a == 2 && k != layer)) continue;
+    const int b1 = (a + 1) % 3;
+    const auto& wall = wall_velocity_[static_cast<std::size_t>(face)];
+    const std::size_t n1 = static_cast<std::size_t>(grid_.Padded(b1));
+    const int i_begin = a == 0 ? layer : 0, i_end = a == 0 ? layer + 1 : n[0];
+    for (int i = i_begin; i < i_end; ++i) {
+      const std::size_t p = grid_.Index(i, j, k);
+      if (kind_[p] != CellKind::kFluid) continue;
+      const int idx[3] = {i, j, k};
+      const std::size_t w = static_cast<std::size_t>(idx[b1] + kGhost) +
+                            n1 * static_cast<std::size_t>(idx[(a + 2) % 3] + kGhost);
+      const double h = grid_.axes[static_cast<std::size_t>(a)].Width_m(idx[a]);
+      Eigen::Vector3d rel(vel[0][p], vel[1][p], vel[2][p]);
+      rel -= wall[w];
+      rel[a] = 0.0;
+      const double speed = rel.norm();
+      if (speed <= 0) continue;
+      const double shear = rho[p] * FrictionVelocitySquared(speed, 0.5 * h, nu) / (speed * h);
+      for (int c = 0; c < 3; ++c)
+        if (c != a)
+          r[static_cast<std::size_t>(c) + 1][static_cast<std::size_t>(i)] -= shear * rel[c];
+    }
+  }
 }
 
 void Solver::ApplyFilter(FlowState& q) {

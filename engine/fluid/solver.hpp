@@ -44,7 +44,8 @@ struct AirModel {
 enum class BoundaryKind {
   kOpen,      // zero normal gradient of every variable (the thesis's hood boundary Γ_H); put a
               // sponge in front of it to absorb outgoing waves
-  kWall,      // no-slip wall moving tangentially with wall_velocity (the pavement Γ_P)
+  kWall,      // wall moving tangentially with wall_velocity (the pavement Γ_P): no slip, by
+              // the wall model below or by mirrored ghosts (wall_model = false)
   kSlip,      // symmetry plane: zero normal velocity, zero normal gradient of the rest
   kPeriodic,  // both faces of the axis; the axis must be made periodic
 };
@@ -55,6 +56,16 @@ struct FaceBoundary {
   // kWall: the wall's velocity at a point of the face (the pavement moves at −V along x, or
   // rotates about O′ when cornering). Empty = at rest.
   std::function<Eigen::Vector3d(const Eigen::Vector3d& point_m)> wall_velocity;
+  // kWall: how no slip is imposed. true (default): a wall model — the ghosts mirror the
+  // tangential velocity (the wall is acoustically rigid) and the wall shear τ_w of the law of
+  // the wall (laminar τ_w = μ0 u/y below y⁺ = 11.2, else u/u_τ = ln(E y⁺)/κ, κ = 0.41, E = 9.8;
+  // u relative to the wall at the first cell's centre y) acts on the first cell's momentum.
+  // The acoustic boundary layer (√(2ν/ω) < 0.1 mm above 500 Hz) and the viscous sublayer are far
+  // thinner than the air's cells, so mirrored no-slip ghosts would put a spurious one-cell shear
+  // layer on the wall that damps grazing sound (+1.2 dB error in the interference dip of the
+  // ground-monopole verification at 8 cells per wavelength, −0.1 dB with the model). No shear
+  // in Euler mode (viscous = false). false: ghosts u_g = 2u_wall − u_s, for resolved walls.
+  bool wall_model = true;
   // Sponge layer inside the domain along this face: thickness (0 = none) and peak relaxation
   // rate σ_max at the face; σ rises as (d/L)² from the inner edge. 0 = automatic: 5·c/L.
   double sponge_thickness_m = 0.0;
@@ -144,7 +155,8 @@ class Solver {
   // Pressure (ρ − ρ0)κ/ρ0 and velocity at cell (i, j, k) (ghosts included).
   [[nodiscard]] double Pressure_Pa(std::size_t index) const;
   [[nodiscard]] Eigen::Vector3d Velocity_m_s(std::size_t index) const;
-  // Trilinear interpolation between cell centres (clamped to the padded grid).
+  // Interpolation between cell centres (clamped to the padded grid): tricubic Lagrange for the
+  // pressure (microphones, maps), trilinear for the velocity.
   [[nodiscard]] double InterpolatePressure_Pa(const Eigen::Vector3d& x_m) const;
   [[nodiscard]] Eigen::Vector3d InterpolateVelocity_m_s(const Eigen::Vector3d& x_m) const;
 
@@ -167,6 +179,9 @@ class Solver {
   // right-hand side row by row and updates dq_ and q_ (through next_, then swapped).
   void RkStage(int stage, double dt);
   void ApplyFilter(FlowState& q);
+  // The wall model's shear on the first cells of row (j, k) (FaceBoundary::wall_model).
+  void AddWallShear(int j, int k, const std::array<double*, 3>& vel,
+                    const std::array<double*, 4>& r) const;
   void FillFace(FlowState& q, int face) const;
   void UpdateMixingLength();
 

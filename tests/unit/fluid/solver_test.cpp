@@ -52,6 +52,7 @@ TEST(Solver, MovingWallGhostsAverageToTheWallVelocity) {
   // No slip: the ghost and its mirror average to the wall velocity; density mirrors.
   SolverOptions o;
   o.faces[4].kind = BoundaryKind::kWall;
+  o.faces[4].wall_model = false;  // resolved wall: mirrored no-slip ghosts
   o.faces[4].wall_velocity = [](const Eigen::Vector3d&) { return Eigen::Vector3d(-19.4, 0, 5); };
   Solver s(Box(6), o);
   s.SetUniform(10.0, Eigen::Vector3d(1.0, 2.0, 0.0));
@@ -65,6 +66,36 @@ TEST(Solver, MovingWallGhostsAverageToTheWallVelocity) {
     EXPECT_NEAR(avg[2], 0.0, 1e-12);  // the wall's normal velocity is dropped
     EXPECT_DOUBLE_EQ(s.Pressure_Pa(ghost), s.Pressure_Pa(mirror));
   }
+}
+
+TEST(Solver, ModelledWallIsRigidAndDragsTheFirstCellByTheLawOfTheWall) {
+  // Uniform flow U = 20 m/s over a modelled wall at rest: the ghosts mirror the tangential
+  // velocity (no spurious shear layer), and the first cells lose momentum at ρ u_τ²/h with u_τ
+  // from u/u_τ = ln(E y u_τ/ν)/κ at y = h/2 (κ = 0.41, E = 9.8), solved here by bisection.
+  SolverOptions o;
+  for (int f = 0; f < 4; ++f) o.faces[static_cast<std::size_t>(f)].kind = BoundaryKind::kPeriodic;
+  o.faces[4].kind = BoundaryKind::kWall;
+  o.filter_strength = 0.0;
+  const Grid g = MakeGrid(UniformAxis(0, 0.1, 8, true), UniformAxis(0, 0.1, 8, true),
+                          UniformAxis(0, 0.1, 8));
+  Solver s(g, o);
+  s.SetUniform(0.0, Eigen::Vector3d(20.0, 0.0, 0.0));
+  const auto ghost = g.Index(3, 3, -1), first = g.Index(3, 3, 0);
+  EXPECT_DOUBLE_EQ(s.Velocity_m_s(ghost).x(), 20.0);  // slip ghost: tangential mirrored even
+  const double h = 0.1 / 8, y = h / 2, nu = o.air.kinematic_viscosity_m2_s, U = 20.0;
+  double lo = 1e-4, hi = 5.0;
+  for (int it = 0; it < 200; ++it) {
+    const double ut = 0.5 * (lo + hi);
+    (U / ut > std::log(9.8 * y * ut / nu) / 0.41 ? lo : hi) = ut;
+  }
+  const double ut = 0.5 * (lo + hi);
+  const double m0 = s.state().momentum_kg_m2_s[0][first];
+  const double dt = 1e-6;
+  s.Step(dt);
+  const double rate = (s.state().momentum_kg_m2_s[0][first] - m0) / dt;
+  EXPECT_NEAR(rate, -o.air.density_kg_m3 * ut * ut / h, 1e-3 * o.air.density_kg_m3 * ut * ut / h);
+  // The cells above the first are not dragged within one step.
+  EXPECT_NEAR(s.Velocity_m_s(g.Index(3, 3, 3)).x(), 20.0, 1e-9);
 }
 
 TEST(Solver, SpongeRelaxesTowardsAmbient) {
