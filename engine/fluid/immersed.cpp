@@ -315,7 +315,12 @@ void ImmersedBody::Build() {
     for (int cc = 0; cc < 2; ++cc)
       for (int bb = 0; bb < 2; ++bb)
         for (int aa = 0; aa < 2; ++aa) {
-          const std::size_t q = g.Index(lo[0] + aa, lo[1] + bb, lo[2] + cc);
+          // Interior fluid cells only: a domain ghost mirrors the cells next to the wall, which
+          // under the contact patch are this body's own ghosts (a feedback that the road's
+          // mirror turns into an odd–even instability).
+          const int ii = lo[0] + aa, jj = lo[1] + bb, kk = lo[2] + cc;
+          if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
+          const std::size_t q = g.Index(ii, jj, kk);
           if (kind_c[q] != CellKind::kFluid) continue;
           const double w =
               (aa ? tt[0] : 1 - tt[0]) * (bb ? tt[1] : 1 - tt[1]) * (cc ? tt[2] : 1 - tt[2]);

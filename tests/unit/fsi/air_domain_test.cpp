@@ -53,8 +53,9 @@ TEST(AirDomain, InitialGridKeepsTenCellsPerWavelengthAroundTheTireAndMicrophones
       const auto& ax = g.axes[static_cast<std::size_t>(a)];
       const double lo = ax.faces_m[static_cast<std::size_t>(i)],
                    hi = ax.faces_m[static_cast<std::size_t>(i) + 1];
-      if (hi > d.wave_lo_m[a] && lo < d.wave_hi_m[a])
+      if (hi > d.wave_lo_m[a] && lo < d.wave_hi_m[a]) {
         EXPECT_LE(ax.Width_m(i), d.wave_spacing_m * (1 + 1e-9));
+      }
     }
   // The microphones are inside Ω_i.
   for (const auto& p : Cpx())
