@@ -48,3 +48,10 @@ target_compile_definitions(bench_footprint PRIVATE TPN_SOURCE_DIR="${PROJECT_SOU
 # one revolution at 70 km/h, 0.1076 s of air, ≤ 5 min on 2 cores); `--cells N --threads T`.
 add_executable(bench_fluid bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE tpn::fluid fmt::fmt TBB::tbb tpn_build_flags)
+
+# The air alone around the rigid rolling tire, standard preset (issue 5 budget: one revolution at
+# 70 km/h ≤ 5 min on 2 cores), against a bare fluid step on the same grid in the same process.
+add_executable(bench_air bench_air.cpp)
+target_link_libraries(bench_air PRIVATE tpn::fsi tpn::fluid tpn::core fmt::fmt TBB::tbb
+                                        tpn_build_flags)
+target_compile_definitions(bench_air PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -142,6 +142,9 @@ fluid::SolverOptions AirSolverOptions(const core::Case& c, const AirDomain& d,
   o.air.bulk_modulus_Pa = c.air.bulk_modulus_Pa;
   o.air.kinematic_viscosity_m2_s = c.air.kinematic_viscosity_m2_s;
   o.air.smagorinsky_constant = c.air.smagorinsky_constant;
+  // The solver's Courant number 1.0. 1.25 would take 20 % fewer steps per revolution at a
+  // Tam-pulse error of −1.1 % instead of −1.0 %, but the immersed boundary's extrapolated ghosts
+  // in the closing contact wedge went unstable with it on the quick grid after a regrid.
   if (c.air.ambient == core::AirAmbient::kWind)
     o.ambient_velocity_m_s = pavement::VelocityAt(motion, Eigen::Vector3d::Zero(), 0.0);
   for (int f = 0; f < 6; ++f) {

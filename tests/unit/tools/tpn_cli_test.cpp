@@ -242,6 +242,45 @@ TEST(TpnCli, FootprintAndRollRejectBadOptionsWithExitTwoAndWriteNothing) {
   EXPECT_FALSE(fs::exists(s.dir() / "out"));
 }
 
+TEST(TpnCli, AirWritesProbesSpectraMapFieldsAndLogsTheRegrid) {
+  Scratch s("air_quick");
+  const CommandResult run = Tpn("air '" + Source("data/cases/quick_70kmh.toml") +
+                                    "' --revolutions 0.02 --settle-revolutions 0.13 --spl-map "
+                                    "--snapshots 1 --out out",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream probes(s.dir() / "out/probes.csv");
+  std::string header;
+  std::getline(probes, header);
+  EXPECT_EQ(header.rfind("time_s,cpx_rear_Pa,cpx_front_Pa,collection_1_patch_Pa", 0), 0U) << header;
+  int rows = 0;
+  for (std::string line; std::getline(probes, line);) ++rows;
+  // 0.02 revolution at 70 km/h ≈ 2.15 ms at 50 kHz: ≈ 107 samples.
+  EXPECT_GT(rows, 90);
+  std::ifstream summary_in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(summary_in);
+  ASSERT_GE(summary["regrids"].size(), 1U);  // the first adaptation at 1/8 revolution
+  EXPECT_GT(summary["regrids"][0]["cells_after"].get<int>(), 0);
+  for (const auto& m : summary["microphones"])
+    EXPECT_TRUE(std::isfinite(m["overall_dBA"].get<double>()));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/spectra.csv"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/spl_map.csv"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/spl_map.svg"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/fields/air.pvd"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out/fields/air_0000.vtr"));
+}
+
+TEST(TpnCli, AirRefusesABandTheMeshCannotCarryAndWritesNothing) {
+  Scratch s("air_band");
+  const CommandResult run =
+      Tpn("air '" + Source("data/cases/quick_70kmh.toml") + "' --fmax-Hz 2500 --out out", s.dir());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("run.fmax_Hz"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("13.7 mm"), std::string::npos) << run.err;  // λ/10 at 2500 Hz
+  EXPECT_NE(run.err.find("mesh.fluid_cells"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+}
+
 TEST(TpnCli, RollWritesForcesTreadMotionSummaryAndTheFieldSeries) {
   Scratch s("roll_quick");
   const CommandResult run = Tpn("roll '" + Source("data/cases/quick_70kmh.toml") +
