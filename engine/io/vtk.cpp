@@ -44,6 +44,29 @@ std::vector<double> Flatten(const std::vector<std::array<double, N>>& values) {
   return flat;
 }
 
+// A <PointData> block of Int32, Float64 and 3-component Float64 arrays, in that order.
+void WritePointData(std::string& out, const std::vector<VtuIntArray>& ints,
+                    const std::vector<VtuScalarArray>& scalars,
+                    const std::vector<VtuVectorArray>& vectors) {
+  out += "      <PointData>\n";
+  for (const auto& a : ints) {
+    OpenArray(out, "Int32", a.name, 1);
+    WriteValues(out, a.values, 12);
+    CloseArray(out);
+  }
+  for (const auto& a : scalars) {
+    OpenArray(out, "Float64", a.name, 1);
+    WriteValues(out, a.values, 6);
+    CloseArray(out);
+  }
+  for (const auto& a : vectors) {
+    OpenArray(out, "Float64", a.name, 3);
+    WriteValues(out, Flatten(a.values), 3);
+    CloseArray(out);
+  }
+  out += "      </PointData>\n";
+}
+
 [[noreturn]] void FailWrite(const std::filesystem::path& path, const std::string& problem) {
   core::InputErrorInfo info;
   info.file = path.string();
@@ -137,18 +160,7 @@ std::string FormatVtu(const VtuGrid& grid) {
     out += "      </CellData>\n";
   }
   if (!grid.point_scalars.empty() || !grid.point_vectors.empty()) {
-    out += "      <PointData>\n";
-    for (const auto& a : grid.point_scalars) {
-      OpenArray(out, "Float64", a.name, 1);
-      WriteValues(out, a.values, 6);
-      CloseArray(out);
-    }
-    for (const auto& a : grid.point_vectors) {
-      OpenArray(out, "Float64", a.name, 3);
-      WriteValues(out, Flatten(a.values), 3);
-      CloseArray(out);
-    }
-    out += "      </PointData>\n";
+    WritePointData(out, {}, grid.point_scalars, grid.point_vectors);
   }
   out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   return out;
@@ -196,23 +208,8 @@ std::string FormatVtr(const VtrGrid& grid) {
     CloseArray(out);
   }
   out += "      </Coordinates>\n";
-  out += "      <PointData>\n";
-  for (const auto& a : grid.point_ints) {
-    OpenArray(out, "Int32", a.name, 1);
-    WriteValues(out, a.values, 12);
-    CloseArray(out);
-  }
-  for (const auto& a : grid.point_scalars) {
-    OpenArray(out, "Float64", a.name, 1);
-    WriteValues(out, a.values, 6);
-    CloseArray(out);
-  }
-  for (const auto& a : grid.point_vectors) {
-    OpenArray(out, "Float64", a.name, 3);
-    WriteValues(out, Flatten(a.values), 3);
-    CloseArray(out);
-  }
-  out += "      </PointData>\n    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n";
+  WritePointData(out, grid.point_ints, grid.point_scalars, grid.point_vectors);
+  out += "    </Piece>\n  </RectilinearGrid>\n</VTKFile>\n";
   return out;
 }
 

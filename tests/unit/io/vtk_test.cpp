@@ -145,3 +145,25 @@ TEST_F(VtkFiles, PvdListsEveryFileWithItsTimeInOrder) {
 
 }  // namespace
 }  // namespace tpn::io
+
+namespace tpn::io {
+namespace {
+
+TEST(Vtr, RectilinearGridCarriesCoordinatesExtentAndPointArrays) {
+  VtrGrid g;
+  g.coordinates = {{{0.0, 0.5}, {0.0, 1.0, 2.0}, {0.25}}};
+  g.point_scalars.push_back({"pressure_Pa", {1, 2, 3, 4, 5, 6}});
+  g.point_ints.push_back({"cell_kind", {0, 0, 1, 2, 0, 0}});
+  g.point_vectors.push_back({"velocity_m_s", std::vector<std::array<double, 3>>(6, {1, 0, 0})});
+  ASSERT_TRUE(g.Problem().empty()) << g.Problem();
+  const std::string text = FormatVtr(g);
+  EXPECT_NE(text.find("<RectilinearGrid WholeExtent=\"0 1 0 2 0 0\">"), std::string::npos) << text;
+  EXPECT_NE(text.find("Name=\"x\""), std::string::npos);
+  EXPECT_NE(text.find("Name=\"cell_kind\""), std::string::npos);
+  EXPECT_NE(text.find("NumberOfComponents=\"3\""), std::string::npos);
+  g.point_scalars[0].values.pop_back();  // 5 values for 6 points
+  EXPECT_NE(g.Problem().find("pressure_Pa"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tpn::io
