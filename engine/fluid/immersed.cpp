@@ -121,7 +121,10 @@ void ImmersedBody::Update(const BodySurface& surface) {
     for (std::size_t v = 0; v < nv; ++v)
       moved = std::max(moved, (surface_.vertices_m[v] - built_vertices_m_[v]).norm());
   }
-  if (moved > options_.rebuild_fraction * solver_.grid().MinSpacing_m()) Build();
+  if (moved > options_.rebuild_fraction * solver_.grid().MinSpacing_m())
+    Build();
+  else
+    UpdateWallMotion();
 }
 
 void ImmersedBody::Build() {
@@ -363,8 +366,19 @@ void ImmersedBody::Build() {
   stats_.ghost_cells = static_cast<std::int64_t>(ghosts_.size());
   stats_.isolated_ghosts = isolated;
   ++stats_.builds;
+  UpdateWallMotion();
   stats_.last_build_s = core::SecondsSince(start);
   Fill(solver_.mutable_state());
+}
+
+void ImmersedBody::UpdateWallMotion() {
+  const double rho0 = solver_.options().air.density_kg_m3;
+  for (Ghost& gh : ghosts_) {
+    gh.wall_velocity_m_s = VertexField(surface_.velocities_m_s, gh.triangle, gh.barycentric);
+    gh.wall_pressure_jump_Pa =
+        2.0 * gh.distance_m * rho0 *
+        VertexField(surface_.accelerations_m_s2, gh.triangle, gh.barycentric).dot(gh.normal);
+  }
 }
 
 Eigen::Vector3d ImmersedBody::VertexField(const std::vector<Eigen::Vector3d>& field, int triangle,
@@ -394,13 +408,10 @@ void ImmersedBody::Fill(FlowState& q) const {
             for (int d = 0; d < 3; ++d)
               u_image[d] += w * q.momentum_kg_m2_s[static_cast<std::size_t>(d)][c] / rho;
           }
-          const Eigen::Vector3d u_wall =
-              VertexField(surface_.velocities_m_s, gh.triangle, gh.barycentric);
-          const double a_n =
-              VertexField(surface_.accelerations_m_s2, gh.triangle, gh.barycentric).dot(gh.normal);
+          const Eigen::Vector3d& u_wall = gh.wall_velocity_m_s;
           const Eigen::Vector3d u_ghost =
               gh.corner_count > 0 ? Eigen::Vector3d(2.0 * u_wall - u_image) : u_wall;
-          const double p_ghost = p_image + 2.0 * gh.distance_m * rho0 * a_n;
+          const double p_ghost = p_image + gh.wall_pressure_jump_Pa;
           const double rho_ghost = rho0 * (1.0 + p_ghost / kappa);
           q.density_kg_m3[gh.cell] = rho_ghost;
           for (int d = 0; d < 3; ++d)

@@ -87,9 +87,13 @@ class ImmersedBody {
     std::array<std::size_t, 8> corners{};
     std::array<double, 8> weights{};
     int corner_count = 0;
+    // The wall's motion at B, refreshed by Update() (the fill then reads no triangle data).
+    Eigen::Vector3d wall_velocity_m_s = Eigen::Vector3d::Zero();
+    double wall_pressure_jump_Pa = 0;  // 2|B − G| ρ0 (a_B·n)
   };
 
   void Build();
+  void UpdateWallMotion();
   void Fill(FlowState& q) const;
   [[nodiscard]] Eigen::Vector3d VertexField(const std::vector<Eigen::Vector3d>& field, int triangle,
                                             const std::array<double, 3>& bary) const;
