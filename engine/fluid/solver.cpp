@@ -346,15 +346,10 @@ void Solver::FillFace(FlowState& q, int face) const {
   const int a = face / 2;
   const bool upper = face % 2 == 1;
   const int b1 = (a + 1) % 3;
-  const int b2 = (a + 2) % 3;
   const int n = grid_.Cells(a);
-  const auto stride = grid_.Strides();
-  const std::ptrdiff_t sa = stride[static_cast<std::size_t>(a)];
-  const std::ptrdiff_t s1 = stride[static_cast<std::size_t>(b1)];
-  const std::ptrdiff_t s2 = stride[static_cast<std::size_t>(b2)];
   const auto& bc = options_.faces[static_cast<std::size_t>(face)];
   const auto& wall = wall_velocity_[static_cast<std::size_t>(face)];
-  const int n1 = grid_.Padded(b1), n2 = grid_.Padded(b2);
+  const int n1 = grid_.Padded(b1);
   // Ghost layer m (0 … kGhost − 1 outwards) and its source cell, in cells along the axis.
   std::array<std::ptrdiff_t, kGhost> ghost{}, source{};
   for (int m = 0; m < kGhost; ++m) {
@@ -379,33 +374,57 @@ void Solver::FillFace(FlowState& q, int face) const {
   const bool slip_kind =
       bc.kind == BoundaryKind::kSlip || (bc.kind == BoundaryKind::kWall && bc.wall_model);
   const int flip = slip_kind ? a : -1;  // the component that changes sign
-  // Point (u, v) of the face (padded indices 0 … n1 − 1, 0 … n2 − 1) at layer 0 along the axis.
-  const std::ptrdiff_t origin =
-      static_cast<std::ptrdiff_t>(grid_.Index(0, 0, 0)) - kGhost * s1 - kGhost * s2;
-  // Lines v write disjoint ghosts from sources of their own, so they run in parallel.
-  ParallelPlanes(0, n2, [&](int v) {
-    for (int u = 0; u < n1; ++u) {
-      const std::ptrdiff_t base = origin + s1 * u + s2 * v;
-      const Eigen::Vector3d* uw =
-          wall_kind ? &wall[static_cast<std::size_t>(u) +
-                            static_cast<std::size_t>(n1) * static_cast<std::size_t>(v)]
-                    : nullptr;
-      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
-        const auto pg = static_cast<std::size_t>(base + sa * ghost[m]);
-        const auto ps = static_cast<std::size_t>(base + sa * source[m]);
-        rho[pg] = rho[ps];
-        for (int d = 0; d < 3; ++d) {
-          double* md = mom[static_cast<std::size_t>(d)];
-          if (uw) {
-            // No slip: u_g = 2 u_wall − u_s, so the wall value is the average of the two.
-            md[pg] = rho[pg] * (2.0 * (*uw)[d] - md[ps] / rho[ps]);
-          } else {
-            md[pg] = d == flip ? -md[ps] : md[ps];
-          }
-        }
+  // One ghost point from its source: copy, flip the normal component, or no slip.
+  const auto fill = [&](std::size_t pg, std::size_t ps, const Eigen::Vector3d* uw) {
+    rho[pg] = rho[ps];
+    for (int d = 0; d < 3; ++d) {
+      double* md = mom[static_cast<std::size_t>(d)];
+      if (uw) {
+        // No slip: u_g = 2 u_wall − u_s, so the wall value is the average of the two.
+        md[pg] = rho[pg] * (2.0 * (*uw)[d] - md[ps] / rho[ps]);
+      } else {
+        md[pg] = d == flip ? -md[ps] : md[ps];
       }
     }
-  });
+  };
+  // Padded index of (i, j, k), each from −kGhost; and of the wall velocity at face point (u, v).
+  const int px = grid_.Padded(0), py = grid_.Padded(1), pz = grid_.Padded(2);
+  const auto at = [&](int i, int j, int k) {
+    return grid_.Index(i - kGhost, j - kGhost, k - kGhost);
+  };
+  const auto wall_at = [&](int u, int v) {
+    return wall_kind ? &wall[static_cast<std::size_t>(u) +
+                             static_cast<std::size_t>(n1) * static_cast<std::size_t>(v)]
+                     : nullptr;
+  };
+  const auto g = [&](std::size_t m) { return static_cast<int>(ghost[m]) + kGhost; };
+  const auto src = [&](std::size_t m) { return static_cast<int>(source[m]) + kGhost; };
+  // Loops run x innermost (contiguous rows); the outer lines write disjoint ghosts, in parallel.
+  if (a == 2) {  // z faces: whole rows (j, k_g) from (j, k_s); wall points (u = i, v = j)
+    ParallelPlanes(0, py, [&](int jj) {
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
+        const std::size_t rg = at(0, jj, g(m)), rs = at(0, jj, src(m));
+        for (int ii = 0; ii < px; ++ii)
+          fill(rg + static_cast<std::size_t>(ii), rs + static_cast<std::size_t>(ii),
+               wall_at(ii, jj));
+      }
+    });
+  } else if (a == 1) {  // y faces: rows (j_g, k) from (j_s, k); wall points (u = k, v = i)
+    ParallelPlanes(0, pz, [&](int kk) {
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
+        const std::size_t rg = at(0, g(m), kk), rs = at(0, src(m), kk);
+        for (int ii = 0; ii < px; ++ii)
+          fill(rg + static_cast<std::size_t>(ii), rs + static_cast<std::size_t>(ii),
+               wall_at(kk, ii));
+      }
+    });
+  } else {  // x faces: the ghost cells of each row; wall points (u = j, v = k)
+    ParallelPlanes(0, pz, [&](int kk) {
+      for (int jj = 0; jj < py; ++jj)
+        for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m)
+          fill(at(g(m), jj, kk), at(src(m), jj, kk), wall_at(jj, kk));
+    });
+  }
 }
 
 void Solver::FillGhosts(FlowState& q, double time_s) {
