@@ -908,11 +908,16 @@ void Solver::Step(double dt) {
   if (!(dt > 0 && std::isfinite(dt)))
     throw core::NumericalError(
         fmt::format("air step at t = {:.6g} s: time step {} s is not positive", time_s_, dt));
-  // Keep the state in case this step fails: a parallel copy of whole padded planes (a tenth of
-  // the step's memory traffic; the stages themselves overwrite q in place).
+  // Keep a state in case a step fails: a parallel copy of whole padded planes every
+  // kBackupInterval steps (a tenth of a step's memory traffic each time), so the state kept is at
+  // most that many steps old.
   if (last_good_.density_kg_m3.size() != q_.density_kg_m3.size()) {
     last_good_ = q_;
-  } else {
+    last_good_time_s_ = time_s_;
+    steps_since_backup_ = 0;
+  } else if (steps_since_backup_ >= kBackupInterval) {
+    last_good_time_s_ = time_s_;
+    steps_since_backup_ = 0;
     const std::size_t plane = static_cast<std::size_t>(grid_.Strides()[2]);
     ParallelPlanes(0, grid_.Padded(2), [&](int kp) {
       const std::size_t b = plane * static_cast<std::size_t>(kp);
@@ -922,6 +927,7 @@ void Solver::Step(double dt) {
                     last_good_.momentum_kg_m2_s[c].data() + b);
     });
   }
+  ++steps_since_backup_;
   for (int s = 0; s < 5; ++s) RkStage(s, dt);
   if (options_.filter_strength > 0)
     ApplyFilter(q_);  // fills the ghosts of the new state first
@@ -950,14 +956,18 @@ void Solver::Step(double dt) {
     if (bad < 0) continue;
     const int i = bad % nx, j = bad / nx;
     const double value = rho[grid_.Index(i, j, k)];
+    const double failed_at_s = time_s_;
     q_ = last_good_;
+    time_s_ = last_good_time_s_;
+    FillGhosts(q_, time_s_);
     const Eigen::Vector3d x(grid_.axes[0].Centre_m(i), grid_.axes[1].Centre_m(j),
                             grid_.axes[2].Centre_m(k));
-    throw core::NumericalError(fmt::format(
-        "air step at t = {:.6g} s (dt = {:.3g} s): density {} at cell ({}, {}, {}) = "
-        "({:.4f}, {:.4f}, {:.4f}) m; likely cause: a time step above the Courant bound "
-        "(stable step {:.3g} s) or an under-resolved shear layer; the last good state is kept",
-        time_s_, dt, value, i, j, k, x[0], x[1], x[2], StableStep()));
+    throw core::NumericalError(
+        fmt::format("air step at t = {:.6g} s (dt = {:.3g} s): density {} at cell ({}, {}, {}) = "
+                    "({:.4f}, {:.4f}, {:.4f}) m; likely cause: a time step above the Courant bound "
+                    "(stable step {:.3g} s) or an under-resolved shear layer; the last good state "
+                    "(t = {:.6g} s) is kept",
+                    failed_at_s, dt, value, i, j, k, x[0], x[1], x[2], StableStep(), time_s_));
   }
   time_s_ += dt;
 }

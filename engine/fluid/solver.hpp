@@ -140,7 +140,8 @@ class Solver {
   // The largest step the Courant number allows for the current state (and the viscous bound).
   [[nodiscard]] double StableStep() const;
   // One Runge–Kutta step of dt, then the filter. Throws core::NumericalError (naming the time,
-  // the cell and the quantity) if the state becomes non-finite; the previous state is kept.
+  // the cell and the quantity) if the density becomes non-finite or negative; the solver is then
+  // back at the last good state, at most 10 steps old (its time is Time_s()).
   void Step(double dt);
 
   [[nodiscard]] double Time_s() const { return time_s_; }
@@ -187,7 +188,10 @@ class Solver {
 
   Grid grid_;
   SolverOptions options_;
-  FlowState q_, dq_, next_, scratch_, last_good_;  // next_: the output of an RK stage
+  FlowState q_, dq_, next_, scratch_, last_good_;
+  static constexpr int kBackupInterval = 10;  // steps between copies of the last good state
+  double last_good_time_s_ = 0.0;
+  int steps_since_backup_ = kBackupInterval;  // the first step takes a copy  // next_: the output of an RK stage
   std::vector<CellKind> kind_;
   std::vector<double> sponge_rate_1_s_;  // per padded cell
   std::vector<double> filter_ratio_;     // per padded cell: local filter strength / σ

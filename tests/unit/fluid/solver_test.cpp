@@ -76,8 +76,8 @@ TEST(Solver, ModelledWallIsRigidAndDragsTheFirstCellByTheLawOfTheWall) {
   for (int f = 0; f < 4; ++f) o.faces[static_cast<std::size_t>(f)].kind = BoundaryKind::kPeriodic;
   o.faces[4].kind = BoundaryKind::kWall;
   o.filter_strength = 0.0;
-  const Grid g = MakeGrid(UniformAxis(0, 0.1, 8, true), UniformAxis(0, 0.1, 8, true),
-                          UniformAxis(0, 0.1, 8));
+  const Grid g =
+      MakeGrid(UniformAxis(0, 0.1, 8, true), UniformAxis(0, 0.1, 8, true), UniformAxis(0, 0.1, 8));
   Solver s(g, o);
   s.SetUniform(0.0, Eigen::Vector3d(20.0, 0.0, 0.0));
   const auto ghost = g.Index(3, 3, -1), first = g.Index(3, 3, 0);
@@ -149,6 +149,22 @@ TEST(Solver, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_TRUE(same_bits(a.density_kg_m3, b.density_kg_m3));
   for (std::size_t c = 0; c < 3; ++c)
     EXPECT_TRUE(same_bits(a.momentum_kg_m2_s[c], b.momentum_kg_m2_s[c]));
+}
+
+TEST(Solver, FailureAfterGoodStepsReturnsToTheLastBackup) {
+  // The state is copied every 10 steps: a failure at step 4 returns to the state and time of
+  // step 0 (the copy), and stepping on from there works.
+  SolverOptions o;
+  Solver s(Box(6), o);
+  s.SetUniform(0.0, Eigen::Vector3d::Zero());
+  const double dt = 1e-6;
+  for (int n = 0; n < 3; ++n) s.Step(dt);
+  EXPECT_NEAR(s.Time_s(), 3 * dt, 1e-18);
+  s.mutable_state().density_kg_m3[s.grid().Index(2, 2, 2)] = -1.0;
+  EXPECT_THROW(s.Step(dt), core::NumericalError);
+  EXPECT_EQ(s.Time_s(), 0.0);
+  EXPECT_EQ(s.state().density_kg_m3[s.grid().Index(2, 2, 2)], o.air.density_kg_m3);
+  EXPECT_NO_THROW(s.Step(dt));
 }
 
 TEST(Solver, RejectsPeriodicMismatch) {
