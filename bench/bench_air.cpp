@@ -12,7 +12,9 @@
 #include "core/case.hpp"
 #include "core/timing.hpp"
 #include "fluid/solver.hpp"
+#include "fsi/air_domain.hpp"
 #include "fsi/air_run.hpp"
+#include "pavement/motion.hpp"
 
 int main(int argc, char** argv) {
   using namespace tpn;
@@ -30,11 +32,9 @@ int main(int argc, char** argv) {
   const double steps_per_revolution = r.revolution_s / r.mean_step_s;
   const double revolution_s = per_step_s * steps_per_revolution;
 
-  // Baseline: the same final grid, bare (no body, no probes), same options.
-  fluid::SolverOptions so;
-  for (auto& f : so.faces) f.sponge_thickness_m = c.air.sponge_thickness_m;
-  so.faces[4].kind = fluid::BoundaryKind::kWall;
-  so.faces[4].sponge_thickness_m = 0.0;
+  // Baseline: the first grid, bare (no body, no probes), with the run's own solver options.
+  const fluid::SolverOptions so =
+      fsi::AirSolverOptions(c, r.domain, pavement::MotionFromCase(c.operating));
   const fluid::Grid grid = fsi::InitialAirGrid(r.domain, file);
   fluid::Solver bare(grid, so);
   bare.SetUniform(0.0, Eigen::Vector3d::Zero());

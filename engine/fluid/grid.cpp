@@ -188,6 +188,28 @@ double Grid::MaxSpacing_m() const {
   return h;
 }
 
+TrilinearStencil TrilinearAt(const Grid& g, const std::array<double, 3>& x) {
+  std::array<int, 3> lo{};
+  std::array<double, 3> t{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    const auto& ax = g.axes[a];
+    lo[a] = ax.CentreBelow(x[a]);
+    const double x0 = ax.Centre_m(lo[a]);
+    const double x1 = ax.Centre_m(lo[a] + 1);
+    t[a] = std::clamp((x[a] - x0) / (x1 - x0), 0.0, 1.0);
+  }
+  TrilinearStencil r{};
+  std::size_t n = 0;
+  for (int c = 0; c < 2; ++c)
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) {
+        r.cell[n] = {lo[0] + a, lo[1] + b, lo[2] + c};
+        r.weight[n] = (a ? t[0] : 1 - t[0]) * (b ? t[1] : 1 - t[1]) * (c ? t[2] : 1 - t[2]);
+        ++n;
+      }
+  return r;
+}
+
 Grid MakeGrid(Axis x, Axis y, Axis z) {
   return Grid{{std::move(x), std::move(y), std::move(z)}};
 }

@@ -86,4 +86,12 @@ struct Grid {
 
 Grid MakeGrid(Axis x, Axis y, Axis z);
 
+// The eight cell centres around x (clamped to the padded grid) and their trilinear weights,
+// x fastest: the interpolation of the solver's velocity and of the immersed body's image points.
+struct TrilinearStencil {
+  std::array<std::array<int, 3>, 8> cell;  // (i, j, k), each from −kGhost
+  std::array<double, 8> weight;
+};
+TrilinearStencil TrilinearAt(const Grid& grid, const std::array<double, 3>& x_m);
+
 }  // namespace tpn::fluid

@@ -105,15 +105,17 @@ void ImmersedBody::Update(const BodySurface& surface) {
   };
   check_size(surface.velocities_m_s, "velocities");
   check_size(surface.accelerations_m_s2, "accelerations");
-  for (const auto& t : surface.triangles)
-    for (int v : t)
-      if (v < 0 || static_cast<std::size_t>(v) >= nv)
-        throw core::InputError(core::ValueError("immersed body triangle vertex", v,
-                                                "vertex id out of range",
-                                                fmt::format("0 to {}", nv - 1)));
   const bool same_topology = built_vertices_m_.size() == nv &&
                              (&surface == &surface_ || surface.triangles == surface_.triangles);
-  if (!same_topology) CheckClosed(surface);
+  if (!same_topology) {  // checked once per topology, not on every step's update
+    for (const auto& t : surface.triangles)
+      for (int v : t)
+        if (v < 0 || static_cast<std::size_t>(v) >= nv)
+          throw core::InputError(core::ValueError("immersed body triangle vertex", v,
+                                                  "vertex id out of range",
+                                                  fmt::format("0 to {}", nv - 1)));
+    CheckClosed(surface);
+  }
   if (&surface != &surface_) surface_ = surface;
   double moved = std::numeric_limits<double>::infinity();
   if (same_topology && built_vertices_m_.size() == nv) {
@@ -303,36 +305,21 @@ void ImmersedBody::Build() {
     const Eigen::Vector3d face = (b - a).cross(c - a).normalized();
     gh.normal = gh.distance_m > 1e-9 * hmin ? Eigen::Vector3d((B - x) / gh.distance_m) : face;
     const Eigen::Vector3d image = 2.0 * B - x;
-    // Trilinear stencil at the image point over fluid cells only.
-    std::array<int, 3> lo{};
-    std::array<double, 3> tt{};
-    for (int ax = 0; ax < 3; ++ax) {
-      const auto& A = g.axes[static_cast<std::size_t>(ax)];
-      lo[static_cast<std::size_t>(ax)] =
-          std::clamp(A.CentreBelow(image[ax]), -kGhost, A.Cells() + kGhost - 2);
-      const double x0 = A.Centre_m(lo[static_cast<std::size_t>(ax)]);
-      const double x1 = A.Centre_m(lo[static_cast<std::size_t>(ax)] + 1);
-      tt[static_cast<std::size_t>(ax)] = std::clamp((image[ax] - x0) / (x1 - x0), 0.0, 1.0);
-    }
+    // Trilinear stencil at the image point over interior fluid cells only: a domain ghost
+    // mirrors the cells next to the wall, which under the contact patch are this body's own
+    // ghosts (a feedback that the road's mirror turns into an odd–even instability).
+    const TrilinearStencil st = TrilinearAt(g, {image.x(), image.y(), image.z()});
     double total = 0.0;
-    for (int cc = 0; cc < 2; ++cc)
-      for (int bb = 0; bb < 2; ++bb)
-        for (int aa = 0; aa < 2; ++aa) {
-          // Interior fluid cells only: a domain ghost mirrors the cells next to the wall, which
-          // under the contact patch are this body's own ghosts (a feedback that the road's
-          // mirror turns into an odd–even instability).
-          const int ii = lo[0] + aa, jj = lo[1] + bb, kk = lo[2] + cc;
-          if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
-          const std::size_t q = g.Index(ii, jj, kk);
-          if (kind_c[q] != CellKind::kFluid) continue;
-          const double w =
-              (aa ? tt[0] : 1 - tt[0]) * (bb ? tt[1] : 1 - tt[1]) * (cc ? tt[2] : 1 - tt[2]);
-          if (w <= 0) continue;
-          gh.corners[static_cast<std::size_t>(gh.corner_count)] = q;
-          gh.weights[static_cast<std::size_t>(gh.corner_count)] = w;
-          ++gh.corner_count;
-          total += w;
-        }
+    for (std::size_t m = 0; m < 8; ++m) {
+      const auto [ii, jj, kk] = st.cell[m];
+      if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
+      const std::size_t q = g.Index(ii, jj, kk);
+      if (kind_c[q] != CellKind::kFluid || st.weight[m] <= 0) continue;
+      gh.corners[static_cast<std::size_t>(gh.corner_count)] = q;
+      gh.weights[static_cast<std::size_t>(gh.corner_count)] = st.weight[m];
+      ++gh.corner_count;
+      total += st.weight[m];
+    }
     if (total < 1e-3) {  // no fluid around the image point (a closing wedge): nearest fluid cells
       gh.corner_count = 0;
       total = 0.0;

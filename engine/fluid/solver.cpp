@@ -269,38 +269,6 @@ Eigen::Vector3d Solver::Velocity_m_s(std::size_t index) const {
           q_.momentum_kg_m2_s[2][index] / rho};
 }
 
-namespace {
-
-struct Trilinear {
-  std::array<std::size_t, 8> index;
-  std::array<double, 8> weight;
-};
-
-Trilinear TrilinearAt(const Grid& g, const Eigen::Vector3d& x) {
-  std::array<int, 3> lo{};
-  std::array<double, 3> t{};
-  for (int a = 0; a < 3; ++a) {
-    const auto& ax = g.axes[static_cast<std::size_t>(a)];
-    lo[static_cast<std::size_t>(a)] = ax.CentreBelow(x[a]);
-    const double x0 = ax.Centre_m(lo[static_cast<std::size_t>(a)]);
-    const double x1 = ax.Centre_m(lo[static_cast<std::size_t>(a)] + 1);
-    t[static_cast<std::size_t>(a)] = std::clamp((x[a] - x0) / (x1 - x0), 0.0, 1.0);
-  }
-  Trilinear r{};
-  int n = 0;
-  for (int c = 0; c < 2; ++c)
-    for (int b = 0; b < 2; ++b)
-      for (int a = 0; a < 2; ++a) {
-        r.index[static_cast<std::size_t>(n)] = g.Index(lo[0] + a, lo[1] + b, lo[2] + c);
-        r.weight[static_cast<std::size_t>(n)] =
-            (a ? t[0] : 1 - t[0]) * (b ? t[1] : 1 - t[1]) * (c ? t[2] : 1 - t[2]);
-        ++n;
-      }
-  return r;
-}
-
-}  // namespace
-
 double Solver::InterpolatePressure_Pa(const Eigen::Vector3d& x_m) const {
   // Tricubic Lagrange on the four centres around x per axis (non-uniform): trilinear
   // interpolation loses (kh)²/8 of a wave's amplitude between centres, 5 % at 10 cells per
@@ -335,10 +303,10 @@ double Solver::InterpolatePressure_Pa(const Eigen::Vector3d& x_m) const {
 }
 
 Eigen::Vector3d Solver::InterpolateVelocity_m_s(const Eigen::Vector3d& x_m) const {
-  const Trilinear t = TrilinearAt(grid_, x_m);
+  const TrilinearStencil t = TrilinearAt(grid_, {x_m.x(), x_m.y(), x_m.z()});
   Eigen::Vector3d u = Eigen::Vector3d::Zero();
-  for (int n = 0; n < 8; ++n)
-    u += t.weight[static_cast<std::size_t>(n)] * Velocity_m_s(t.index[static_cast<std::size_t>(n)]);
+  for (std::size_t n = 0; n < 8; ++n)
+    u += t.weight[n] * Velocity_m_s(grid_.Index(t.cell[n][0], t.cell[n][1], t.cell[n][2]));
   return u;
 }
 
