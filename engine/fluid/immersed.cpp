@@ -217,6 +217,7 @@ void ImmersedBody::Build() {
         if (near_fluid) ghost_cells.push_back(p);
       }
   for (std::size_t p : ghost_cells) kind[p] = CellKind::kGhost;
+  solver_.CellKindsChanged();
 
   // 4. Distance to the surface in a band of kGhost + 1 cells around every triangle (closest
   // point, triangle and barycentric weights), by z-planes in parallel: each plane loops over the

@@ -156,6 +156,7 @@ Solver::Solver(Grid grid, SolverOptions options)
         const double sigma = options_.filter_strength;
         if (sigma > 0) filter_ratio_[p] = std::min(sigma + extra, 0.5) / sigma;
       }
+  sponge_filter_ratio_ = filter_ratio_;
   UpdateMixingLength();
 
   // Wall velocities at the face points of kWall faces.
@@ -184,6 +185,32 @@ Solver::Solver(Grid grid, SolverOptions options)
       }
   }
   SetUniform(0.0, options_.ambient_velocity_m_s);
+}
+
+void Solver::CellKindsChanged() {
+  filter_ratio_ = sponge_filter_ratio_;
+  const double sigma = options_.filter_strength;
+  if (!(sigma > 0) || !(options_.body_filter_strength > sigma)) return;
+  const double body = std::min(options_.body_filter_strength, 0.5) / sigma;
+  const auto st = grid_.Strides();
+  const int nx = grid_.Cells(0), ny = grid_.Cells(1), nz = grid_.Cells(2);
+  ParallelPlanes(0, nz, [&](int k) {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t p = grid_.Index(i, j, k);
+        if (kind_[p] != CellKind::kFluid) continue;
+        bool near = false;
+        for (std::size_t d = 0; d < 3 && !near; ++d) {
+          const int c = d == 0 ? i : (d == 1 ? j : k), n = grid_.Cells(static_cast<int>(d));
+          for (int o = -kGhost; o <= kGhost && !near; ++o) {
+            if (o == 0 || c + o < 0 || c + o >= n) continue;
+            near = kind_[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + o * st[d])] !=
+                   CellKind::kFluid;
+          }
+        }
+        if (near) filter_ratio_[p] = std::max(filter_ratio_[p], body);
+      }
+  });
 }
 
 void Solver::UpdateMixingLength() {

@@ -98,6 +98,9 @@ struct SolverOptions {
   // reflect the short waves of a pulse before the relaxation can damp them (3.7 % echo at a growth
   // of 1.1, 9 % at 1.2, with no extra filtering); filtering them as they enter removes that echo.
   double sponge_filter_strength = 0.45;
+  // Filter strength at the fluid cells whose stencil reaches an immersed body's ghost cells
+  // (within kGhost cells along an axis; the larger of this and the sponge's strength applies).
+  double body_filter_strength = 0.2;
   bool viscous = true;  // false: Euler equations (verification of the acoustics)
 
   bool IsValid(std::string* why) const;
@@ -152,6 +155,8 @@ class Solver {
   [[nodiscard]] FlowState& mutable_state() { return q_; }
   [[nodiscard]] std::vector<CellKind>& cell_kinds() { return kind_; }
   [[nodiscard]] const std::vector<CellKind>& cell_kinds() const { return kind_; }
+  // To be called after cell_kinds() changed: sets the body filter next to the non-fluid cells.
+  void CellKindsChanged();
 
   // Pressure (ρ − ρ0)κ/ρ0 and velocity at cell (i, j, k) (ghosts included).
   [[nodiscard]] double Pressure_Pa(std::size_t index) const;
@@ -191,10 +196,12 @@ class Solver {
   FlowState q_, dq_, next_, scratch_, last_good_;
   static constexpr int kBackupInterval = 10;  // steps between copies of the last good state
   double last_good_time_s_ = 0.0;
-  int steps_since_backup_ = kBackupInterval;  // the first step takes a copy  // next_: the output of an RK stage
+  int steps_since_backup_ =
+      kBackupInterval;  // the first step takes a copy  // next_: the output of an RK stage
   std::vector<CellKind> kind_;
-  std::vector<double> sponge_rate_1_s_;  // per padded cell
-  std::vector<double> filter_ratio_;     // per padded cell: local filter strength / σ
+  std::vector<double> sponge_rate_1_s_;      // per padded cell
+  std::vector<double> filter_ratio_;         // per padded cell: local filter strength / σ
+  std::vector<double> sponge_filter_ratio_;  // the same from the sponges alone
   std::vector<double> wall_distance_m_;
   std::vector<double> mixing_length2_m2_;
   std::array<std::vector<Eigen::Vector3d>, 6> wall_velocity_;  // per face point, kWall faces

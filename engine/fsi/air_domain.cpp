@@ -142,9 +142,13 @@ fluid::SolverOptions AirSolverOptions(const core::Case& c, const AirDomain& d,
   o.air.bulk_modulus_Pa = c.air.bulk_modulus_Pa;
   o.air.kinematic_viscosity_m2_s = c.air.kinematic_viscosity_m2_s;
   o.air.smagorinsky_constant = c.air.smagorinsky_constant;
-  // The solver's Courant number 1.0. 1.25 would take 20 % fewer steps per revolution at a
-  // Tam-pulse error of −1.1 % instead of −1.0 %, but the immersed boundary's extrapolated ghosts
-  // in the closing contact wedge went unstable with it on the quick grid after a regrid.
+  // Courant number 1.5: one revolution in 2/3 of the steps of 1.0. The RK's own time error stays
+  // negligible (per period of a wave at 10 cells per wavelength: amplitude 4·10⁻⁵, phase
+  // 2·10⁻⁴ rad); what limits the step is the immersed body's extrapolated ghosts in the contact
+  // wedge, which went unstable at 1.25 with the uniform filter on the quick grid. With the
+  // stronger filter at the cells next to the body (SolverOptions::body_filter_strength = 0.2) the
+  // quick grid ran 3.25 revolutions at 1.5 and at 2.0.
+  o.courant = 1.5;
   if (c.air.ambient == core::AirAmbient::kWind)
     o.ambient_velocity_m_s = pavement::VelocityAt(motion, Eigen::Vector3d::Zero(), 0.0);
   for (int f = 0; f < 6; ++f) {

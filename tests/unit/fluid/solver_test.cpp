@@ -109,6 +109,34 @@ TEST(Solver, SpongeRelaxesTowardsAmbient) {
   EXPECT_LT(std::abs(s.Pressure_Pa(g.Index(9, 5, 5))), 5.0);
 }
 
+TEST(Solver, BodyFilterActsWithinAStencilOfTheBody) {
+  // An odd–even pressure mode along x has no central derivative, so a step leaves it to the
+  // filter alone, which reduces it by 1 − σ per step: σ = body_filter_strength at the fluid cells
+  // within kGhost = 4 cells of a non-fluid cell along an axis, filter_strength elsewhere.
+  SolverOptions o;
+  for (auto& f : o.faces) f.kind = BoundaryKind::kPeriodic;
+  o.filter_strength = 0.05;
+  o.body_filter_strength = 0.2;
+  Solver s(Box(16, true), o);
+  const double amplitude_Pa = 10.0;
+  s.SetState([&](const Eigen::Vector3d& x, double* p, Eigen::Vector3d* u) {
+    const int i = static_cast<int>(std::floor(x[0] / (0.1 / 16)));
+    *p = i % 2 == 0 ? amplitude_Pa : -amplitude_Pa;
+    *u = Eigen::Vector3d::Zero();
+  });
+  const Grid& g = s.grid();
+  for (int k = 0; k < 16; ++k)
+    for (int i = 0; i < 16; ++i)
+      for (int j = 0; j < 2; ++j) s.cell_kinds()[g.Index(i, j, k)] = CellKind::kSolid;
+  s.CellKindsChanged();
+  s.Step(1e-9);
+  // Rows j = 2 … 5 are within 4 cells of the solid rows j = 0, 1; rows 6 … 15 are not (the body
+  // filter does not wrap across the periodic faces). Reference: 1 − σ, to round-off.
+  for (int j : {2, 5}) EXPECT_NEAR(s.Pressure_Pa(g.Index(7, j, 8)), -0.8 * amplitude_Pa, 1e-6);
+  for (int j : {6, 12}) EXPECT_NEAR(s.Pressure_Pa(g.Index(7, j, 8)), -0.95 * amplitude_Pa, 1e-6);
+  EXPECT_NEAR(s.Pressure_Pa(g.Index(7, 0, 8)), -amplitude_Pa, 1e-9);  // solid: untouched
+}
+
 TEST(Solver, NonFiniteStateIsReportedAndTheLastGoodStateKept) {
   SolverOptions o;
   Solver s(Box(6), o);
