@@ -4,7 +4,8 @@
 // recording, and projects the air's wall time to one revolution from the steps taken; the
 // baseline in the same process is one bare fluid step on the same grid without the tire, probes
 // or regrids, so the ratio shows what the body, the microphones and the adaptation cost.
-//   bench_air [CASE] [recorded revolutions]   (default: data/cases/standard_70kmh.toml, 0.03)
+//   bench_air [CASE] [recorded revolutions]   (default: data/cases/standard_70kmh.toml, 0.03;
+//   0.75 makes it one whole revolution)
 #include <fmt/format.h>
 
 #include <string>
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   const double recorded = argc > 2 ? std::stod(argv[2]) : 0.03;
   const core::Case c = core::LoadCase(file);
   fsi::AirRunOptions o;
-  o.settle_revolutions = 0.13;  // past the first regrid at 1/8 revolution
+  o.settle_revolutions = 0.25;  // the first regrid at 1/8 revolution, 0.1 before recording
   o.revolutions = recorded;
   o.progress_interval_s = 1e9;
   const fsi::AirRunResult r = fsi::RunAir(c, o);

@@ -142,8 +142,12 @@ std::vector<KeyBinding<MeshSpec>> MeshKeys() {
                 "Field of the adaptation criterion, Eq 4.21."),
       RealKey("air_h_min_mm", &M::air_h_min_m, "mm", kMmToM, 0, 1000,
               "Smallest air cell h_min of Eq 4.21; 0 = a quarter of the λ/10 size."),
-      RealKey("air_adapt_interval_revolutions", &M::air_adapt_interval_revolutions, "", 1.0, 0,
-              100, "Air grid adapted every this many revolutions; 0 = once, after 1/8."),
+      RealKey("air_adapt_interval_revolutions", &M::air_adapt_interval_revolutions, "", 1.0, 0, 100,
+              "Air grid adapted every this many revolutions; 0 = once, after 1/8."),
+      BooleanKey(
+          "air_adapt_while_recording", &M::air_adapt_while_recording,
+          "Keep adapting the air grid while recording (each regrid's transfer is heard "
+          "as a click); false = only while settling, up to 0.1 revolution before recording."),
       RealKey("patch_grading", &M::patch_grading, "", 1.0, 0.0, 0.9,
               "Circumferential grading c: stations at φ = 2πu − c·sin 2πu, spacing at the patch "
               "(1 − c)/(1 + c) of the top's. 0 = uniform (needed by modes and rolling); e.g. 0.6 "

@@ -95,10 +95,12 @@ struct MeshSpec {
   std::optional<std::int64_t> fluid_cells;  // target cell count of the air mesh
   // Adaptation of the air grid (Eq 4.21–4.25): the field of the criterion, the smallest cell
   // (0 = a quarter of the λ/10 size), and how often the grid is adapted during a run (in tire
-  // revolutions; 0 = only once, after the first interval of 1/8 revolution).
+  // revolutions; 0 = only once, after the first interval of 1/8 revolution), by default only
+  // while the run settles: every regrid's transfer is heard at the microphones as a click.
   AirIndicator air_indicator = AirIndicator::kBoth;
   double air_h_min_m = 0.0;
   double air_adapt_interval_revolutions = 0.25;
+  bool air_adapt_while_recording = false;
   // Circumferential grading c ∈ [0, 0.9): stations at φ = 2πu − c·sin 2πu (u = j/N), so the
   // spacing at the patch (φ = 0) is (1 − c)/(1 + c) of that at the top. 0 = uniform. For static
   // footprints (cheap fine patches for calibration); modal and rolling analyses need 0.

@@ -238,20 +238,45 @@ void TransferAirState(const fluid::Solver& from, fluid::Solver& to) {
   const fluid::Grid& a = from.grid();
   const fluid::Grid& b = to.grid();
   const auto& q = from.state();
-  const std::vector<std::vector<double>> fields = {
+  // The fluid's share χ of every old cell (1 for fluid, 0 for the body's solid and ghost cells)
+  // goes along with ρχ and ρUχ: a new cell across the old surface takes the average of its fluid
+  // part only. Averaging in the body's cells, which hold boundary values (a ghost's mirrored
+  // velocity, the initial state inside), put a velocity jump of up to the tread speed into the
+  // first fluid cells at every regrid, heard at the microphones as a click.
+  std::vector<double> chi(static_cast<std::size_t>(a.CellCount()));
+  const auto& kinds = from.cell_kinds();
+  const int ax = a.Cells(0), ay = a.Cells(1), az = a.Cells(2);
+  for (int k = 0; k < az; ++k)
+    for (int j = 0; j < ay; ++j)
+      for (int i = 0; i < ax; ++i)
+        chi[static_cast<std::size_t>(i + ax * (j + ay * k))] =
+            kinds[a.Index(i, j, k)] == fluid::CellKind::kFluid ? 1.0 : 0.0;
+  std::vector<std::vector<double>> fields = {
       Interior(a, q.density_kg_m3), Interior(a, q.momentum_kg_m2_s[0]),
       Interior(a, q.momentum_kg_m2_s[1]), Interior(a, q.momentum_kg_m2_s[2])};
+  const std::size_t n_old = chi.size();
+  for (std::size_t f = 0; f < 4; ++f) {
+    std::vector<double> weighted(n_old);
+    for (std::size_t c = 0; c < n_old; ++c) weighted[c] = chi[c] * fields[f][c];
+    fields.push_back(std::move(weighted));
+  }
+  fields.push_back(chi);
   std::vector<std::span<const double>> spans(fields.begin(), fields.end());
   const auto out = remesh::TransferFields(ToTensorGrid(a), spans, ToTensorGrid(b));
   auto& s = to.mutable_state();
   std::array<std::vector<double>*, 4> dst = {&s.density_kg_m3, &s.momentum_kg_m2_s[0],
                                              &s.momentum_kg_m2_s[1], &s.momentum_kg_m2_s[2]};
   const int nx = b.Cells(0), ny = b.Cells(1), nz = b.Cells(2);
-  for (std::size_t f = 0; f < 4; ++f)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-          (*dst[f])[b.Index(i, j, k)] = out[f][static_cast<std::size_t>(i + nx * (j + ny * k))];
+  const std::vector<double>& chi_new = out[8];
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const auto c = static_cast<std::size_t>(i + nx * (j + ny * k));
+        // Wholly inside the old body: its state as it was (the new body's ghost fill follows).
+        const bool fluid_part = chi_new[c] > 1e-9;
+        for (std::size_t f = 0; f < 4; ++f)
+          (*dst[f])[b.Index(i, j, k)] = fluid_part ? out[f + 4][c] / chi_new[c] : out[f][c];
+      }
   to.SetTime(from.Time_s());
   to.FillGhosts(to.mutable_state(), to.Time_s());
 }

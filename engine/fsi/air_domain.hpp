@@ -84,8 +84,9 @@ struct RegridReport {
 fluid::Grid AdaptAirGrid(const fluid::Solver& solver, const AirDomain& domain,
                          core::AirIndicator indicator, RegridReport* report);
 
-// Moves the state of `from` onto `to` by the conservative transfer of ρ and ρU (remesh): mass
-// and momentum over the grid box are conserved to round-off.
+// Moves the state of `from` onto `to` by the conservative transfer of ρ and ρU (remesh) over the
+// fluid cells of `from`: without a body, mass and momentum over the grid box are conserved to
+// round-off; a new cell across the old body's surface takes the average of its fluid part.
 void TransferAirState(const fluid::Solver& from, fluid::Solver& to);
 
 }  // namespace tpn::fsi

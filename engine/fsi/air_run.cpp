@@ -176,6 +176,13 @@ AirRunResult RunAir(const core::Case& c, const AirRunOptions& options,
       }
     }
     if (result.steps % 50 == 0) result.forces.push_back({t, immersed->Force_N()});
+    // Regrids while settling end 0.1 revolution before the recording, so that the last
+    // transfer's click (ρ and ρU interpolated onto the new grid, the body's staircase redrawn) has
+    // left through the sponge: one regrid at 70 km/h on the quick grid puts ≈ 10 Pa rms at the
+    // CPX microphone for a tenth of a revolution, against < 0.1 Pa without regrids.
+    if (next_regrid > 0 && !c.mesh.air_adapt_while_recording &&
+        next_regrid > t_settle - 0.1 * result.revolution_s)
+      next_regrid = -1.0;
     if (next_regrid > 0 && t >= next_regrid) {
       RegridReport report;
       fluid::Grid adapted = AdaptAirGrid(*solver, d, c.mesh.air_indicator, &report);

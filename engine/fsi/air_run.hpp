@@ -9,7 +9,8 @@
 // slides through them. The air starts at rest (or with the wind), settles for
 // run.settle_revolutions, then the probes and the SPL map record for run.revolutions. The air
 // grid is adapted (Eq 4.21–4.25) after 1/8 revolution and then every
-// mesh.air_adapt_interval_revolutions.
+// mesh.air_adapt_interval_revolutions while settling, up to 0.1 revolution before the recording
+// (mesh.air_adapt_while_recording: on through the recording too).
 #pragma once
 
 #include <functional>

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "fluid/immersed.hpp"
+#include "fluid/verification.hpp"
 #include "fsi/air_domain.hpp"
 
 namespace tpn::fsi {
@@ -118,4 +120,46 @@ TEST(AirDomain, TransferBetweenGridsConservesMassAndMomentumToRoundOff) {
 }
 
 }  // namespace
+TEST(AirDomain, TransferTakesTheFluidPartOfCellsAcrossTheBody) {
+  // A uniform stream past a sphere at rest: the body's ghosts hold the mirrored velocity −U, its
+  // interior the initial state. Onto a grid with every x cell split in two, each new cell over
+  // an old fluid cell must carry U exactly (the body's values would blend in next to the
+  // surface and jump the first fluid cells' velocity at every regrid).
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  fluid::SolverOptions o;
+  fluid::Solver a(InitialAirGrid(d, "case.toml"), o);
+  const fluid::Grid& ga = a.grid();
+  const Eigen::Vector3d centre(ga.axes[0].Centre_m(ga.Cells(0) / 2),
+                               ga.axes[1].Centre_m(ga.Cells(1) / 2),
+                               ga.axes[2].Centre_m(ga.Cells(2) / 2));
+  const fluid::ImmersedBody body(a, fluid::Icosphere(centre, 0.12, 3));
+  const Eigen::Vector3d U(10.0, 0.0, 0.0);
+  a.SetUniform(0.0, U);
+  a.FillGhosts(a.mutable_state(), 0.0);
+  std::vector<double> faces_x;
+  for (int i = 0; i < ga.Cells(0); ++i) {
+    faces_x.push_back(ga.axes[0].faces_m[static_cast<std::size_t>(i)]);
+    faces_x.push_back(ga.axes[0].Centre_m(i));
+  }
+  faces_x.push_back(ga.axes[0].Upper_m());
+  fluid::Solver b(fluid::MakeGrid(fluid::MakeAxis(faces_x), ga.axes[1], ga.axes[2]), o);
+  TransferAirState(a, b);
+  int checked_next_to_body = 0;
+  for (int k = 0; k < ga.Cells(2); ++k)
+    for (int j = 0; j < ga.Cells(1); ++j)
+      for (int i = 0; i < b.grid().Cells(0); ++i) {
+        const auto parent = a.cell_kinds()[ga.Index(i / 2, j, k)];
+        if (parent != fluid::CellKind::kFluid) continue;
+        const bool next_to_body =
+            a.cell_kinds()[ga.Index(std::max(i / 2 - 1, 0), j, k)] != fluid::CellKind::kFluid ||
+            a.cell_kinds()[ga.Index(std::min(i / 2 + 1, ga.Cells(0) - 1), j, k)] !=
+                fluid::CellKind::kFluid;
+        checked_next_to_body += next_to_body ? 1 : 0;
+        const Eigen::Vector3d u = b.Velocity_m_s(b.grid().Index(i, j, k));
+        ASSERT_NEAR((u - U).norm(), 0.0, 1e-9) << "cell " << i << ", " << j << ", " << k;
+      }
+  EXPECT_GT(checked_next_to_body, 10);
+}
+
 }  // namespace tpn::fsi

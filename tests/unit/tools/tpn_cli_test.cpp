@@ -245,7 +245,7 @@ TEST(TpnCli, FootprintAndRollRejectBadOptionsWithExitTwoAndWriteNothing) {
 TEST(TpnCli, AirWritesProbesSpectraMapFieldsAndLogsTheRegrid) {
   Scratch s("air_quick");
   const CommandResult run = Tpn("air '" + Source("data/cases/quick_70kmh.toml") +
-                                    "' --revolutions 0.02 --settle-revolutions 0.13 --spl-map "
+                                    "' --revolutions 0.02 --settle-revolutions 0.25 --spl-map "
                                     "--snapshots 1 --out out",
                                 s.dir());
   ASSERT_EQ(run.status, 0) << run.err;
@@ -261,6 +261,10 @@ TEST(TpnCli, AirWritesProbesSpectraMapFieldsAndLogsTheRegrid) {
   const auto summary = nlohmann::json::parse(summary_in);
   ASSERT_GE(summary["regrids"].size(), 1U);  // the first adaptation at 1/8 revolution
   EXPECT_GT(summary["regrids"][0]["cells_after"].get<int>(), 0);
+  // No regrid within 0.1 revolution of the recording (each transfer is a click at the probes).
+  const double revolution_s = summary["air"]["revolution_s"].get<double>();
+  for (const auto& r : summary["regrids"])
+    EXPECT_LE(r["time_s"].get<double>(), (0.25 - 0.1) * revolution_s);
   for (const auto& m : summary["microphones"])
     EXPECT_TRUE(std::isfinite(m["overall_dBA"].get<double>()));
   EXPECT_TRUE(fs::exists(s.dir() / "out/spectra.csv"));

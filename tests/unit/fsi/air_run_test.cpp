@@ -1,0 +1,37 @@
+// The air run's schedule: when the grid is adapted relative to the recording.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/case.hpp"
+#include "fsi/air_run.hpp"
+
+namespace tpn::fsi {
+namespace {
+
+AirRunResult RunQuick(bool adapt_while_recording) {
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  c.mesh.air_adapt_interval_revolutions = 0.01;
+  c.mesh.air_adapt_while_recording = adapt_while_recording;
+  AirRunOptions o;
+  o.on_road = false;  // the lifted tire: no footprint to solve first
+  o.settle_revolutions = 0.25;
+  o.revolutions = 0.03;
+  o.progress_interval_s = 1e9;
+  return RunAir(c, o);
+}
+
+TEST(AirRun, GridAdaptsWhileSettlingUntilATenthOfARevolutionBeforeRecording) {
+  // Regrids at 1/8 revolution and every 0.01 after it: 0.125, 0.135, 0.145 fall before
+  // 0.25 − 0.1 = 0.15; by default none later (each transfer is heard as a click).
+  const AirRunResult settling = RunQuick(false);
+  ASSERT_EQ(settling.regrids.size(), 3U);
+  for (const auto& r : settling.regrids) EXPECT_LE(r.time_s, 0.15 * settling.revolution_s + 1e-12);
+  // Asked to, it keeps adapting through the recording (to 0.28 revolution: 16 regrids).
+  const AirRunResult recording = RunQuick(true);
+  EXPECT_GE(recording.regrids.size(), 15U);
+  EXPECT_GT(recording.regrids.back().time_s, 0.25 * recording.revolution_s);
+}
+
+}  // namespace
+}  // namespace tpn::fsi
