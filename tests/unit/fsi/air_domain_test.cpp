@@ -34,6 +34,17 @@ std::vector<acoustics::Probe> Cpx() {
           {"cpx_front", Eigen::Vector3d(0.2, 0.295, 0.1)}};
 }
 
+// The grid g with every x cell split in two.
+fluid::Grid SplitX(const fluid::Grid& g) {
+  std::vector<double> faces_x;
+  for (int i = 0; i < g.Cells(0); ++i) {
+    faces_x.push_back(g.axes[0].faces_m[static_cast<std::size_t>(i)]);
+    faces_x.push_back(g.axes[0].Centre_m(i));
+  }
+  faces_x.push_back(g.axes[0].Upper_m());
+  return fluid::MakeGrid(fluid::MakeAxis(faces_x), g.axes[1], g.axes[2]);
+}
+
 TEST(AirDomain, PresetTargets) {
   core::MeshSpec m;
   m.preset = core::MeshPreset::kQuick;
@@ -90,13 +101,7 @@ TEST(AirDomain, TransferBetweenGridsConservesMassAndMomentumToRoundOff) {
     *u = Eigen::Vector3d(10 * std::cos(5 * x.z()), 3 * x.x(), -2.0);
   });
   const fluid::Grid& ga = a.grid();
-  std::vector<double> faces_x;  // a different grid of the same box: every x cell split in two
-  for (int i = 0; i < ga.Cells(0); ++i) {
-    faces_x.push_back(ga.axes[0].faces_m[static_cast<std::size_t>(i)]);
-    faces_x.push_back(ga.axes[0].Centre_m(i));
-  }
-  faces_x.push_back(ga.axes[0].Upper_m());
-  fluid::Solver b(fluid::MakeGrid(fluid::MakeAxis(faces_x), ga.axes[1], ga.axes[2]), o);
+  fluid::Solver b(SplitX(ga), o);  // a different grid of the same box
   TransferAirState(a, b);
   auto totals = [](const fluid::Solver& s) {
     std::array<double, 4> t{};
@@ -137,13 +142,7 @@ TEST(AirDomain, TransferTakesTheFluidPartOfCellsAcrossTheBody) {
   const Eigen::Vector3d U(10.0, 0.0, 0.0);
   a.SetUniform(0.0, U);
   a.FillGhosts(a.mutable_state(), 0.0);
-  std::vector<double> faces_x;
-  for (int i = 0; i < ga.Cells(0); ++i) {
-    faces_x.push_back(ga.axes[0].faces_m[static_cast<std::size_t>(i)]);
-    faces_x.push_back(ga.axes[0].Centre_m(i));
-  }
-  faces_x.push_back(ga.axes[0].Upper_m());
-  fluid::Solver b(fluid::MakeGrid(fluid::MakeAxis(faces_x), ga.axes[1], ga.axes[2]), o);
+  fluid::Solver b(SplitX(ga), o);
   TransferAirState(a, b);
   int checked_next_to_body = 0;
   for (int k = 0; k < ga.Cells(2); ++k)
