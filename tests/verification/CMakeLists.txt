@@ -20,3 +20,9 @@ tpn_add_gtest(NAME verification_rolling
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt TBB::tbb
   LABELS verification)
 add_subdirectory(fluid)
+# The partitioned coupling (Eq 4.14–4.20) on the piston closing an anechoic tube of air.
+tpn_add_gtest(NAME verification_coupling
+  SOURCES
+    coupling_test.cpp
+  DEPS tpn::fsi tpn::core
+  LABELS verification)
