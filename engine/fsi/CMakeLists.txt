@@ -5,6 +5,7 @@ tpn_add_module(NAME fsi
   SOURCES
     tire_body.cpp
     air_domain.cpp
+    air_model.cpp
     air_run.cpp
     coupling.cpp
     verification_piston.cpp

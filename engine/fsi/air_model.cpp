@@ -1,0 +1,188 @@
+#include "fsi/air_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "core/timing.hpp"
+#include "pavement/motion.hpp"
+
+namespace tpn::fsi {
+
+namespace {
+
+AirSnapshot Snapshot(const fluid::Solver& s) {
+  const fluid::Grid& g = s.grid();
+  AirSnapshot snap;
+  snap.time_s = s.Time_s();
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < g.Cells(a); ++i)
+      snap.centres_m[static_cast<std::size_t>(a)].push_back(
+          g.axes[static_cast<std::size_t>(a)].Centre_m(i));
+  for (int k = 0; k < g.Cells(2); ++k)
+    for (int j = 0; j < g.Cells(1); ++j)
+      for (int i = 0; i < g.Cells(0); ++i) {
+        const std::size_t p = g.Index(i, j, k);
+        snap.pressure_Pa.push_back(s.Pressure_Pa(p));
+        snap.velocity_m_s.push_back(s.Velocity_m_s(p));
+        snap.kind.push_back(static_cast<int>(s.cell_kinds()[p]));
+      }
+  return snap;
+}
+
+// Steps between recomputations of the stable step (it changes with the flow only slowly).
+constexpr int kStableStepInterval = 20;
+
+}  // namespace
+
+AirModel::AirModel(const core::Case& c, fluid::BodySurface body,
+                   const acoustics::TireEnvelope& envelope, AirModelSchedule times,
+                   AirProgress progress, AirRunResult& result)
+    : case_(c), times_(times), say_(std::move(progress)), result_(result), body_(std::move(body)) {
+  const auto say = [&](const std::string& line) {
+    if (say_) say_(line);
+  };
+  result.envelope = envelope;
+  result.revolution_s = times.revolution_s;
+  result.probes = acoustics::PlaceMicrophones(c.microphones, envelope);
+  for (auto& p : acoustics::ThesisCollectionPoints(envelope)) result.probes.push_back(p);
+  result.domain = AirDomainFor(c, envelope, result.probes);
+  const AirDomain& d = result.domain;
+  fluid::Grid grid = InitialAirGrid(d, c.source_file.string());
+  solver_options_ = AirSolverOptions(c, d, pavement::MotionFromCase(c.operating));
+  solver_ = std::make_unique<fluid::Solver>(std::move(grid), solver_options_);
+  immersed_ = std::make_unique<fluid::ImmersedBody>(*solver_, body_);
+  result.body_build_s += immersed_->statistics().last_build_s;
+  say(fmt::format(
+      "air: {} cells ({} × {} × {}), h = {:.1f} mm in Ω_i (λ/10 at {:g} Hz), body {} solid / {} "
+      "ghost cells, build {:.2f} s",
+      solver_->grid().CellCount(), solver_->grid().Cells(0), solver_->grid().Cells(1),
+      solver_->grid().Cells(2), 1e3 * d.wave_spacing_m, d.fmax_Hz,
+      immersed_->statistics().solid_cells, immersed_->statistics().ghost_cells,
+      immersed_->statistics().last_build_s));
+
+  acoustics::ProbeRecorderOptions ro;
+  ro.sample_rate_Hz = c.output.probe_sample_rate_Hz;
+  result.recorder.emplace(result.probes, ro);
+  if (c.output.spl_map) {
+    acoustics::SplMapOptions so = acoustics::DefaultSplMap(envelope);
+    so.height_m = c.output.spl_map_height_m;
+    so.spacing_m = c.output.spl_map_spacing_m;
+    so.x_min_m = std::max(so.x_min_m, d.tire_lo_m.x());  // inside the grid, outside the sponge
+    so.x_max_m = std::min(so.x_max_m, d.tire_hi_m.x());
+    so.y_min_m = std::max(so.y_min_m, d.tire_lo_m.y());
+    so.y_max_m = std::min(so.y_max_m, d.tire_hi_m.y());
+    result.spl_map.emplace(so, envelope);
+  }
+  next_regrid_s_ = times.revolution_s / 8.0;
+  regrid_interval_s_ = c.mesh.air_adapt_interval_revolutions * times.revolution_s;
+  snapshot_interval_s_ =
+      times.snapshots > 0 ? (times.end_s - times.record_start_s) / times.snapshots : 0.0;
+  next_snapshot_s_ = times.record_start_s;
+  pressures_.resize(result.probes.size());
+  dt_ = solver_->StableStep();
+}
+
+AirModel::~AirModel() = default;
+
+void AirModel::UpdateBody(const fluid::BodySurface& body) {
+  body_ = body;
+  immersed_->Update(body_);
+}
+
+double AirModel::Time_s() const {
+  return solver_->Time_s();
+}
+double AirModel::StableStep_s() const {
+  return solver_->StableStep();
+}
+Eigen::Vector3d AirModel::Force_N() const {
+  return immersed_->Force_N();
+}
+
+void AirModel::Regrid() {
+  RegridReport report;
+  fluid::Grid adapted = AdaptAirGrid(*solver_, result_.domain, case_.mesh.air_indicator, &report);
+  auto next = std::make_unique<fluid::Solver>(std::move(adapted), solver_options_);
+  TransferAirState(*solver_, *next);
+  immersed_.reset();
+  solver_ = std::move(next);
+  immersed_ = std::make_unique<fluid::ImmersedBody>(*solver_, body_);
+  result_.body_build_s += immersed_->statistics().last_build_s;
+  report.seconds += immersed_->statistics().last_build_s;
+  if (say_)
+    say_(fmt::format(
+        "regrid at t = {:.4f} s: {} → {} cells, {} iterations of the h_ep search, h_ep = {:.1f} "
+        "mm{}, {:.2f} s",
+        report.time_s, report.cells_before, report.cells_after, report.iterations,
+        1e3 * report.h_ep_m,
+        report.converged ? "" : " (target not reached: " + report.message + ")", report.seconds));
+  result_.regrids.push_back(report);
+  dt_ = solver_->StableStep();
+  steps_since_dt_ = 0;
+}
+
+void AirModel::AdvanceTo(double t_s) {
+  const auto start = core::Clock::now();
+  const double t_end = std::min(t_s, times_.end_s);
+  while (solver_->Time_s() < t_end - 1e-12) {
+    if (++steps_since_dt_ >= kStableStepInterval) {
+      dt_ = solver_->StableStep();
+      steps_since_dt_ = 0;
+    }
+    const double step = std::min(dt_, t_end - solver_->Time_s());
+    solver_->Step(step);
+    ++result_.steps;
+    const double t = solver_->Time_s();
+    if (t >= times_.record_start_s) {
+      for (std::size_t p = 0; p < result_.probes.size(); ++p)
+        pressures_[p] = solver_->InterpolatePressure_Pa(result_.probes[p].position_m);
+      result_.recorder->Record(t, pressures_);
+      if (result_.spl_map) {
+        const auto& pts = result_.spl_map->Points();
+        map_pressures_.resize(pts.size());
+        for (std::size_t q = 0; q < pts.size(); ++q)
+          map_pressures_[q] =
+              result_.spl_map->InsideTire()[q] ? 0.0 : solver_->InterpolatePressure_Pa(pts[q]);
+        result_.spl_map->Accumulate(map_pressures_, step);
+      }
+      if (snapshot_interval_s_ > 0 && t >= next_snapshot_s_) {
+        result_.snapshots.push_back(Snapshot(*solver_));
+        next_snapshot_s_ += snapshot_interval_s_;
+      }
+    }
+    if (result_.steps % 50 == 0) result_.forces.push_back({t, immersed_->Force_N()});
+    // Regrids while settling end 0.1 revolution before the recording, so that the last
+    // transfer's click (ρ and ρU interpolated onto the new grid, the body's staircase redrawn) has
+    // left through the sponge: one regrid at 70 km/h on the quick grid puts ≈ 10 Pa rms at the
+    // CPX microphone for a tenth of a revolution, against < 0.1 Pa without regrids.
+    if (next_regrid_s_ > 0 && !case_.mesh.air_adapt_while_recording &&
+        next_regrid_s_ > times_.record_start_s - 0.1 * times_.revolution_s)
+      next_regrid_s_ = -1.0;
+    if (next_regrid_s_ > 0 && t >= next_regrid_s_) {
+      Regrid();
+      next_regrid_s_ = regrid_interval_s_ > 0 ? next_regrid_s_ + regrid_interval_s_ : -1.0;
+    }
+    const double elapsed = air_s_ + core::SecondsSince(start);
+    if (say_ && elapsed - last_report_s_ > times_.progress_interval_s) {
+      last_report_s_ = elapsed;
+      const double rate = result_.steps / elapsed;
+      const double eta = (times_.end_s - t) / std::max(dt_, 1e-12) / std::max(rate, 1e-9);
+      say_(fmt::format("{} t = {:.4f} / {:.4f} s, {:.0f} steps/s, ETA {:.0f} s",
+                       t < times_.record_start_s ? "settling" : "recording", t, times_.end_s, rate,
+                       eta));
+    }
+  }
+  air_s_ += core::SecondsSince(start);
+}
+
+void AirModel::Finish() {
+  result_.air_s = air_s_;
+  result_.cells = solver_->grid().CellCount();
+  result_.ghost_cells = immersed_->statistics().ghost_cells;
+  result_.min_spacing_m = solver_->grid().MinSpacing_m();
+  result_.mean_step_s = solver_->Time_s() / std::max(result_.steps, 1);
+}
+
+}  // namespace tpn::fsi
