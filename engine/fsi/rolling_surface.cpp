@@ -1,0 +1,61 @@
+#include "fsi/rolling_surface.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "fsi/tire_body.hpp"
+
+namespace tpn::fsi {
+
+RollingSurface::RollingSurface(const tire::ShellMesh& mesh, const structure::ShellState& state,
+                               double axle_height_m, double hub_angle_rad)
+    : mesh_(mesh), body_(TireBody(mesh, state, axle_height_m)), start_angle_rad_(hub_angle_rad) {
+  if (mesh.patch_grading != 0.0)
+    throw core::InputError(core::ValueError("mesh.patch_grading", mesh.patch_grading,
+                                            "the coupled air needs equal angular steps",
+                                            "0 (graded meshes are for static footprints)"));
+  // A positive rotation about y moves a point at r with ω × r ∝ (z, 0, −x).
+  const int centre = mesh.meridional_nodes / 2;
+  const Eigen::Vector3d& a = mesh.nodes_m[static_cast<std::size_t>(mesh.NodeId(0, centre))];
+  const Eigen::Vector3d& b = mesh.nodes_m[static_cast<std::size_t>(mesh.NodeId(1, centre))];
+  direction_ = Eigen::Vector3d(a.z(), 0.0, -a.x()).dot(b - a) >= 0 ? 1.0 : -1.0;
+  const std::size_t n = body_.vertices_m.size();
+  body_.velocities_m_s.assign(n, Eigen::Vector3d::Zero());
+  body_.accelerations_m_s2.assign(n, Eigen::Vector3d::Zero());
+}
+
+void RollingSurface::Sample(const structure::ShellState& state,
+                            const std::vector<Eigen::Vector3d>& velocities,
+                            const std::vector<Eigen::Vector3d>& angular_velocities,
+                            const std::vector<Eigen::Vector3d>& accelerations,
+                            double hub_angle_rad) {
+  const int N = mesh_.circumferential_divisions, M = mesh_.meridional_nodes;
+  const double step_rad = 2.0 * std::numbers::pi / N;
+  // Stations the material has moved since the start (fractional).
+  const double shift = direction_ * (hub_angle_rad - start_angle_rad_) / step_rad;
+  const auto outer_velocity = [&](int id) {
+    const auto k = static_cast<std::size_t>(id);
+    const Eigen::Vector3d offset =
+        0.5 * mesh_.node_thickness_m[k] * (state.rotation[k] * mesh_.node_normals[k]);
+    return Eigen::Vector3d(velocities[k] + angular_velocities[k].cross(offset));
+  };
+  for (int j = 0; j < N; ++j) {
+    const double s = j - shift;
+    const double lo = std::floor(s);
+    const double f = s - lo;
+    const int j0 = ((static_cast<int>(lo) % N) + N) % N;
+    const int j1 = (j0 + 1) % N;
+    for (int m = 0; m < M; ++m) {
+      const int a = mesh_.NodeId(j0, m), b = mesh_.NodeId(j1, m);
+      const auto v = static_cast<std::size_t>(mesh_.NodeId(j, m));
+      body_.velocities_m_s[v] = (1.0 - f) * outer_velocity(a) + f * outer_velocity(b);
+      body_.accelerations_m_s2[v] = (1.0 - f) * accelerations[static_cast<std::size_t>(a)] +
+                                    f * accelerations[static_cast<std::size_t>(b)];
+    }
+  }
+  // The disc centres are on the axle: at rest.
+}
+
+}  // namespace tpn::fsi
