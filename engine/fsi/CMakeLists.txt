@@ -8,6 +8,7 @@ tpn_add_module(NAME fsi
     air_model.cpp
     air_run.cpp
     rolling_surface.cpp
+    coupled_run.cpp
     coupling.cpp
     verification_piston.cpp
   DEPS tpn::fluid tpn::remesh tpn::acoustics tpn::contact tpn::structure tpn::pavement tpn::tire

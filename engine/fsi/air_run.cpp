@@ -18,27 +18,6 @@
 
 namespace tpn::fsi {
 
-namespace {
-
-acoustics::TireEnvelope EnvelopeOf(const fluid::BodySurface& body, double axle_height_m,
-                                   double patch_half_length_m) {
-  acoustics::TireEnvelope e;
-  double r = 0.0, ylo = 1e9, yhi = -1e9;
-  for (const auto& v : body.vertices_m) {
-    r = std::max(r, std::hypot(v.x(), v.z() - axle_height_m));
-    ylo = std::min(ylo, v.y());
-    yhi = std::max(yhi, v.y());
-  }
-  e.outer_radius_m = r;
-  e.section_width_m = yhi - ylo;
-  e.centre_y_m = 0.5 * (ylo + yhi);
-  e.axle_height_m = std::min(axle_height_m, r);
-  e.patch_half_length_m = patch_half_length_m > 0 ? patch_half_length_m : 0.01;
-  return e;
-}
-
-}  // namespace
-
 AirRunResult RunAir(const core::Case& c, const AirRunOptions& options,
                     const AirProgress& progress) {
   const auto say = [&](const std::string& line) {
@@ -78,7 +57,7 @@ AirRunResult RunAir(const core::Case& c, const AirRunOptions& options,
   result.omega_rad_s = c.operating.speed_m_s / r_e;
   result.revolution_s = 2.0 * std::numbers::pi / std::max(result.omega_rad_s, 1e-9);
   SetRigidRolling(body, axle_height, result.omega_rad_s);
-  const acoustics::TireEnvelope envelope = EnvelopeOf(body, axle_height, patch_half_length);
+  const acoustics::TireEnvelope envelope = TireEnvelopeOf(body, axle_height, patch_half_length);
   result.shape_s = core::SecondsSince(shape_start);
 
   // 2. The air, stepped to the end of the recording.

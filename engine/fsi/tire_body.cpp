@@ -1,5 +1,8 @@
 #include "fsi/tire_body.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 namespace tpn::fsi {
@@ -70,6 +73,23 @@ void SetRigidRolling(fluid::BodySurface& body, double axle_height_m, double omeg
     body.velocities_m_s[v] = u;
     body.accelerations_m_s2[v] = omega.cross(omega.cross(r));
   }
+}
+
+acoustics::TireEnvelope TireEnvelopeOf(const fluid::BodySurface& body, double axle_height_m,
+                                       double patch_half_length_m) {
+  acoustics::TireEnvelope e;
+  double r = 0.0, ylo = 1e9, yhi = -1e9;
+  for (const auto& v : body.vertices_m) {
+    r = std::max(r, std::hypot(v.x(), v.z() - axle_height_m));
+    ylo = std::min(ylo, v.y());
+    yhi = std::max(yhi, v.y());
+  }
+  e.outer_radius_m = r;
+  e.section_width_m = yhi - ylo;
+  e.centre_y_m = 0.5 * (ylo + yhi);
+  e.axle_height_m = std::min(axle_height_m, r);
+  e.patch_half_length_m = patch_half_length_m > 0 ? patch_half_length_m : 0.01;
+  return e;
 }
 
 }  // namespace tpn::fsi

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "acoustics/microphones.hpp"
 #include "fluid/immersed.hpp"
 #include "structure/corotational.hpp"
 #include "tire/mesh.hpp"
@@ -29,5 +30,11 @@ std::vector<Eigen::Vector3d> VertexNormals(const fluid::BodySurface& body);
 // acceleration ω × (ω × r) of the air carried with it (its normal part is the pressure gradient
 // ρ v²/r across the layer the tire drags round, the moving-wall condition of fluid/immersed.hpp).
 void SetRigidRolling(fluid::BodySurface& body, double axle_height_m, double omega_y_rad_s);
+
+// The envelope of the body for placing microphones (acoustics/microphones.hpp): the largest
+// radius about the axle, the width and centre across, the axle height (at most the radius) and
+// the patch half-length (0: 10 mm).
+acoustics::TireEnvelope TireEnvelopeOf(const fluid::BodySurface& body, double axle_height_m,
+                                       double patch_half_length_m);
 
 }  // namespace tpn::fsi

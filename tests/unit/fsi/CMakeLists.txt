@@ -6,5 +6,6 @@ tpn_add_gtest(NAME unit_fsi
     air_run_test.cpp
     coupling_test.cpp
     rolling_surface_test.cpp
-  DEPS tpn::fsi tpn::fluid tpn::remesh tpn::structure tpn::tire tpn::core
+    coupled_run_test.cpp
+  DEPS tpn::fsi tpn::acoustics tpn::contact tpn::fluid tpn::remesh tpn::structure tpn::tire tpn::core
   LABELS unit)

@@ -1,0 +1,49 @@
+// The tire rolling on the pavement with the air around it (thesis Ch 4): the structure and
+// contact of contact/rolling.hpp step in time. The air of air_model.hpp follows them step by
+// step. The tire's surface reaches the air as a fixed shape carrying the passing material's
+// velocity and acceleration (rolling_surface.hpp).
+//
+// Coupling:
+//  - kOneWay: the structure drives the air and the air does not push back. The air's pressure
+//    on a tread of ~10 kg/m² is a few pascals against the inflation's 190 kPa.
+//  - Two-way (Eq 4.14–4.20, coupling.hpp) needs the air's traction as a load on the explicit
+//    shell, which is not wired in yet.
+//
+// Time: the air starts with the rolling stage, at rest (or with the wind). It takes sub-steps of
+// at most its own stable step to reach each structure step. It records from the end of the
+// settling to the end of the run, and adapts its grid only while settling (air_model.hpp).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "contact/rolling.hpp"
+#include "core/case.hpp"
+#include "fsi/air_run.hpp"
+
+namespace tpn::fsi {
+
+enum class CouplingMode { kOneWay };
+
+struct CoupledRunOptions {
+  CouplingMode mode = CouplingMode::kOneWay;
+  // Overrides of the case's run.settle_revolutions / run.revolutions (negative: the case's).
+  double settle_revolutions = -1.0;
+  double revolutions = -1.0;
+  int snapshots = 0;                 // air-field snapshots during the recording
+  double progress_interval_s = 2.0;  // wall-clock seconds between progress lines
+};
+
+struct CoupledRunResult {
+  contact::RollingResult rolling;        // footprint, forces, hub, contact of the structure
+  AirRunResult air;                      // microphones, map, regrids, air statistics
+  int air_steps_per_structure_step = 0;  // the most sub-steps taken
+  double total_s = 0;                    // wall clock
+};
+
+// Throws core::InputError for a case the models refuse (the air's band, a graded mesh, …);
+// core::NumericalError if the structure or the air fails (naming the time and the cause).
+CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& options,
+                            const AirProgress& progress = {});
+
+}  // namespace tpn::fsi
