@@ -9,16 +9,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "acoustics/analysis.hpp"
-#include "acoustics/probes.hpp"
-#include "acoustics/spl_map.hpp"
+#include "air_outputs.hpp"
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "core/case.hpp"
 #include "fsi/air_run.hpp"
 #include "io/atomic_file.hpp"
-#include "io/csv_writer.hpp"
-#include "io/vtk.hpp"
 #include "tpn_version.hpp"
 
 namespace tpn::cli {
@@ -36,36 +32,6 @@ struct AirArgs {
   bool spl_map = false;
   int snapshots = 0;
 };
-
-std::string SpectraCsv(const fsi::AirRunResult& r,
-                       const std::vector<acoustics::AnalysisResult>& a) {
-  std::vector<std::vector<std::string>> rows;
-  for (std::size_t p = 0; p < a.size(); ++p)
-    for (const auto& b : a[p].bands)
-      rows.push_back({r.probes[p].name, fmt::format("{:g}", b.band.nominal_Hz),
-                      fmt::format("{:.4e}", b.power_Pa2), fmt::format("{:.2f}", b.z_dB),
-                      fmt::format("{:.2f}", b.weighted_dB)});
-  return io::FormatCsv({"microphone", "band_Hz", "power_Pa2", "level_dB", "level_dBA"}, rows);
-}
-
-std::string ForcesCsv(const fsi::AirRunResult& r) {
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& f : r.forces)
-    rows.push_back({fmt::format("{:.7f}", f.time_s), fmt::format("{:.5f}", f.force_N.x()),
-                    fmt::format("{:.5f}", f.force_N.y()), fmt::format("{:.5f}", f.force_N.z())});
-  return io::FormatCsv({"time_s", "Fx_N", "Fy_N", "Fz_N"}, rows);
-}
-
-io::VtrGrid AirField(const fsi::AirSnapshot& s) {
-  io::VtrGrid g;
-  g.coordinates = s.centres_m;
-  g.point_scalars.push_back({"pressure_Pa", s.pressure_Pa});
-  io::VtuVectorArray u{"velocity_m_s", {}};
-  for (const auto& v : s.velocity_m_s) u.values.push_back({v.x(), v.y(), v.z()});
-  g.point_vectors.push_back(std::move(u));
-  g.point_ints.push_back({"cell_kind", s.kind});  // 0 fluid, 1 ghost, 2 solid
-  return g;
-}
 
 int RunAirCommand(const AirArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,35 +70,11 @@ int RunAirCommand(const AirArgs& args) {
     std::fflush(stdout);
   });
 
-  acoustics::AnalysisOptions ao;
-  ao.fmin_Hz = c.run.fmin_Hz;
-  ao.fmax_Hz = c.run.fmax_Hz;
-  const auto analyses = acoustics::AnalyseProbes(*r.recorder, ao);
-
+  const auto analyses = AnalyseAir(c, r);
   io::CreateOutputDirectory(out);
-  if (c.output.probes)
-    io::WriteFileAtomically(out / "probes.csv", acoustics::ProbesCsv(*r.recorder));
-  io::WriteFileAtomically(out / "spectra.csv", SpectraCsv(r, analyses));
-  io::WriteFileAtomically(out / "forces.csv", ForcesCsv(r));
-  if (r.spl_map) {
-    io::WriteFileAtomically(out / "spl_map.csv", acoustics::SplMapCsv(*r.spl_map));
-    io::WriteFileAtomically(
-        out / "spl_map.svg",
-        acoustics::SplMapSvg(*r.spl_map, r.envelope,
-                             fmt::format("{}: SPL {:.0f} mm above the road (air only)", c.name,
-                                         1e3 * c.output.spl_map_height_m),
-                             r.probes));
-  }
-  if (!r.snapshots.empty()) {
-    io::CreateOutputDirectory(out / "fields");
-    std::vector<io::PvdEntry> entries;
-    for (std::size_t s = 0; s < r.snapshots.size(); ++s) {
-      const std::string name = fmt::format("air_{:04d}.vtr", s);
-      io::WriteVtr(out / "fields" / name, AirField(r.snapshots[s]));
-      entries.push_back({r.snapshots[s].time_s, name});
-    }
-    io::WritePvd(out / "fields" / "air.pvd", entries);
-  }
+  WriteAirFiles(out, c, r, analyses, {}, "forces.csv",
+                fmt::format("{}: SPL {:.0f} mm above the road (air only)", c.name,
+                            1e3 * c.output.spl_map_height_m));
 
   nlohmann::json j;
   j["tpn_version"] = kVersion;
@@ -160,34 +102,15 @@ int RunAirCommand(const AirArgs& args) {
                     {"overall_dBA_500_2500Hz", analyses[p].band_limited_weighted_dB},
                     {"spl_dB", analyses[p].spl_dB}});
   j["microphones"] = std::move(mics);
-  nlohmann::json regrids = nlohmann::json::array();
-  for (const auto& g : r.regrids)
-    regrids.push_back({{"time_s", g.time_s},
-                       {"cells_before", g.cells_before},
-                       {"cells_after", g.cells_after},
-                       {"h_ep_iterations", g.iterations},
-                       {"h_ep_mm", 1e3 * g.h_ep_m},
-                       {"converged", g.converged},
-                       {"message", g.message},
-                       {"seconds", g.seconds}});
-  j["regrids"] = std::move(regrids);
-  j["air"] = {{"cells", r.cells},
-              {"ghost_cells", r.ghost_cells},
-              {"min_spacing_mm", 1e3 * r.min_spacing_m},
-              {"wave_spacing_mm", 1e3 * r.domain.wave_spacing_m},
-              {"steps", r.steps},
-              {"mean_step_s", r.mean_step_s},
-              {"revolution_s", r.revolution_s}};
+  j["regrids"] = RegridsJson(r);
+  j["air"] = AirJson(r);
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   j["timings_s"] = {
       {"shape", r.shape_s}, {"air", r.air_s}, {"body_builds", r.body_build_s}, {"total", total_s}};
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
-  fmt::print("\n  microphone                 dB(A)  dB(A) 500–2500 Hz\n");
-  for (std::size_t p = 0; p < analyses.size(); ++p)
-    fmt::print("  {:24} {:7.1f}  {:7.1f}\n", r.probes[p].name, analyses[p].overall_weighted_dB,
-               analyses[p].band_limited_weighted_dB);
+  PrintLevels(r, analyses);
   fmt::print(
       "\n{} steps of {:.2e} s on {} cells in {:.1f} s; total {:.1f} s; wrote {}/summary.json, "
       "probes.csv, spectra.csv, forces.csv{}{}\n",

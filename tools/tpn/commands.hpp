@@ -17,6 +17,7 @@ Runner AddFrfCommand(CLI::App& app);
 Runner AddFootprintCommand(CLI::App& app);
 Runner AddRollCommand(CLI::App& app);
 Runner AddAirCommand(CLI::App& app);
+Runner AddRunCommand(CLI::App& app);
 Runner AddVerifyCommand(CLI::App& app);
 
 }  // namespace tpn::cli

@@ -22,6 +22,7 @@
 #include "io/vtk.hpp"
 #include "pavement/surface.hpp"
 #include "pavement/texture.hpp"
+#include "rolling_outputs.hpp"
 #include "structure/tire_structure.hpp"
 #include "tpn_version.hpp"
 #include "vtk_convert.hpp"
@@ -42,19 +43,6 @@ struct FootprintArgs {
 
 std::string LoadTag(double load_N) {
   return fmt::format("{:.0f}N", load_N);
-}
-
-std::string FootprintsCsv(const contact::FootprintRun& run) {
-  std::vector<std::vector<std::string>> rows;
-  for (const contact::Footprint& f : run.footprints) {
-    rows.push_back(
-        {fmt::format("{:.1f}", f.target_load_N), fmt::format("{:.2f}", f.patch.length_m * 1e3),
-         fmt::format("{:.2f}", f.patch.width_m * 1e3), fmt::format("{:.1f}", f.patch.area_m2 * 1e6),
-         fmt::format("{:.1f}", f.peak_pressure_Pa * 1e-3),
-         fmt::format("{:.1f}", f.mean_pressure_Pa * 1e-3)});
-  }
-  return io::FormatCsv({"load_N", "length_mm", "width_mm", "area_mm2", "peak_kPa", "mean_kPa"},
-                       rows);
 }
 
 // Contact stresses of the nodes in contact (and their open neighbours' gaps are in the VTU).

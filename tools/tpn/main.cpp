@@ -39,6 +39,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddFootprintCommand);
   add(tpn::cli::AddRollCommand);
   add(tpn::cli::AddAirCommand);
+  add(tpn::cli::AddRunCommand);
   add(tpn::cli::AddVerifyCommand);
 
   try {

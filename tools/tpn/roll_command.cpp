@@ -21,6 +21,7 @@
 #include "io/vtk.hpp"
 #include "pavement/surface.hpp"
 #include "pavement/texture.hpp"
+#include "rolling_outputs.hpp"
 #include "structure/tire_structure.hpp"
 #include "tpn_version.hpp"
 #include "vtk_convert.hpp"
@@ -45,25 +46,6 @@ struct RollArgs {
   double mass_scaling = 1.0;
   int snapshots_per_revolution = 20;
 };
-
-std::string ForcesCsv(const contact::RollingResult& r) {
-  std::vector<std::vector<std::string>> rows;
-  for (const contact::RollingSample& s : r.samples) {
-    rows.push_back(
-        {fmt::format("{:.7f}", s.time_s), fmt::format("{:.3f}", s.contact.force_N.x()),
-         fmt::format("{:.3f}", s.contact.force_N.y()), fmt::format("{:.3f}", s.contact.force_N.z()),
-         fmt::format("{:.4f}", s.contact.moment_z_Nm), fmt::format("{:.5f}", s.hub_omega_rad_s),
-         fmt::format("{:.4f}", s.hub_torque_N_m), std::to_string(s.contact.nodes_in_contact),
-         std::to_string(s.contact.nodes_slipping),
-         fmt::format("{:.1f}", s.contact.area_in_contact_m2 * 1e6),
-         fmt::format("{:.5f}", s.pavement_height_m * 1e3),
-         fmt::format("{:.3e}", s.energy_balance)});
-  }
-  return io::FormatCsv({"t_s", "Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "hub_omega_rad_s", "hub_torque_Nm",
-                        "nodes_in_contact", "nodes_slipping", "contact_area_mm2",
-                        "pavement_height_mm", "energy_balance"},
-                       rows);
-}
 
 std::string PatchCsv(const contact::RollingResult& r) {
   std::vector<std::vector<std::string>> rows;
@@ -209,7 +191,7 @@ int RunRoll(RollArgs args) {
       motion_header.push_back(fmt::format("{}_{}", q, j));
   }
   io::CreateOutputDirectory(out / "fields");
-  io::WriteFileAtomically(out / "forces.csv", ForcesCsv(r));
+  io::WriteFileAtomically(out / "forces.csv", RollingForcesCsv(r));
   io::WriteFileAtomically(out / "tread_motion.csv", io::FormatCsv(motion_header, motion_rows));
   io::WriteFileAtomically(out / "patch.csv", PatchCsv(r));
   io::WritePvd(out / "fields" / "roll.pvd", snapshots);

@@ -285,6 +285,61 @@ TEST(TpnCli, AirRefusesABandTheMeshCannotCarryAndWritesNothing) {
   EXPECT_FALSE(fs::exists(s.dir() / "out"));
 }
 
+TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
+  Scratch s("run_quick");
+  const std::string args = "run '" + Source("data/cases/quick_70kmh.toml") +
+                           "' --revolutions 0.05 --settle-revolutions 0.25 --out ";
+  const CommandResult one = Tpn(args + "one --threads 1", s.dir());
+  ASSERT_EQ(one.status, 0) << one.err;
+  for (const char* f : {"summary.json", "spectra.csv", "probes.csv", "forces.csv", "air_forces.csv",
+                        "footprint.csv"})
+    EXPECT_TRUE(fs::exists(s.dir() / "one" / f)) << f;
+  std::ifstream summary_in(s.dir() / "one/summary.json");
+  const auto summary = nlohmann::json::parse(summary_in);
+  EXPECT_TRUE(std::isfinite(summary["microphones"]["cpx_rear"]["overall_dBA"].get<double>()));
+  EXPECT_EQ(summary["microphones"]["cpx_rear"]["spectrum_file"], "spectra.csv");
+  EXPECT_EQ(summary["inputs"]["coupling"], "one-way");
+  // 24 stations at ≈ 58.5 rad/s: the element-passing tone at ≈ 224 Hz, in the 250 Hz band.
+  EXPECT_NEAR(summary["element_passing_Hz"].get<double>(), 224.0, 3.0);
+  std::ifstream spectra(s.dir() / "one/spectra.csv");
+  std::string header, line;
+  std::getline(spectra, header);
+  EXPECT_EQ(header, "microphone,band_Hz,power_Pa2,level_dB,level_dBA,artefact");
+  bool marked = false;
+  while (std::getline(spectra, line))
+    marked = marked || (line.rfind("cpx_rear,250,", 0) == 0 &&
+                        line.find("element passing ×1") != std::string::npos);
+  EXPECT_TRUE(marked);
+  // Two threads: the same spectrum (the solvers are deterministic; issue 6 asks 0.1 dB per band).
+  const CommandResult two = Tpn(args + "two --threads 2", s.dir());
+  ASSERT_EQ(two.status, 0) << two.err;
+  std::ifstream a(s.dir() / "one/spectra.csv"), b(s.dir() / "two/spectra.csv");
+  std::string la, lb;
+  std::getline(a, la);
+  std::getline(b, lb);
+  int rows = 0;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    const auto level = [](const std::string& row) {
+      std::stringstream ss(row);
+      std::string cell;
+      for (int k = 0; k < 5; ++k) std::getline(ss, cell, ',');
+      return std::stod(cell);  // level_dBA
+    };
+    EXPECT_NEAR(level(la), level(lb), 0.1) << la << " | " << lb;
+    ++rows;
+  }
+  EXPECT_GT(rows, 20);
+}
+
+TEST(TpnCli, RunRejectsABadThreadCountAndWritesNothing) {
+  Scratch s("run_bad");
+  const CommandResult run =
+      Tpn("run '" + Source("data/cases/quick_70kmh.toml") + "' --threads -1 --out out", s.dir());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--threads"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+}
+
 TEST(TpnCli, RollWritesForcesTreadMotionSummaryAndTheFieldSeries) {
   Scratch s("roll_quick");
   const CommandResult run = Tpn("roll '" + Source("data/cases/quick_70kmh.toml") +

@@ -1,0 +1,122 @@
+#include "air_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include "acoustics/probes.hpp"
+#include "acoustics/spl_map.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/vtk.hpp"
+
+namespace tpn::cli {
+
+namespace {
+
+std::string AirForcesCsv(const fsi::AirRunResult& r) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& f : r.forces)
+    rows.push_back({fmt::format("{:.7f}", f.time_s), fmt::format("{:.5f}", f.force_N.x()),
+                    fmt::format("{:.5f}", f.force_N.y()), fmt::format("{:.5f}", f.force_N.z())});
+  return io::FormatCsv({"time_s", "Fx_N", "Fy_N", "Fz_N"}, rows);
+}
+
+io::VtrGrid AirField(const fsi::AirSnapshot& s) {
+  io::VtrGrid g;
+  g.coordinates = s.centres_m;
+  g.point_scalars.push_back({"pressure_Pa", s.pressure_Pa});
+  io::VtuVectorArray u{"velocity_m_s", {}};
+  for (const auto& v : s.velocity_m_s) u.values.push_back({v.x(), v.y(), v.z()});
+  g.point_vectors.push_back(std::move(u));
+  g.point_ints.push_back({"cell_kind", s.kind});  // 0 fluid, 1 ghost, 2 solid
+  return g;
+}
+
+}  // namespace
+
+std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r) {
+  acoustics::AnalysisOptions ao;
+  ao.fmin_Hz = c.run.fmin_Hz;
+  ao.fmax_Hz = c.run.fmax_Hz;
+  return acoustics::AnalyseProbes(*r.recorder, ao);
+}
+
+std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                       const std::vector<MarkedTone>& tones) {
+  std::vector<std::string> header = {"microphone", "band_Hz", "power_Pa2", "level_dB", "level_dBA"};
+  if (!tones.empty()) header.emplace_back("artefact");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t p = 0; p < a.size(); ++p)
+    for (const auto& b : a[p].bands) {
+      std::vector<std::string> row = {r.probes[p].name, fmt::format("{:g}", b.band.nominal_Hz),
+                                      fmt::format("{:.4e}", b.power_Pa2),
+                                      fmt::format("{:.2f}", b.z_dB),
+                                      fmt::format("{:.2f}", b.weighted_dB)};
+      if (!tones.empty()) {
+        std::string marks;
+        for (const auto& t : tones)
+          if (t.frequency_Hz >= b.band.lower_Hz && t.frequency_Hz < b.band.upper_Hz)
+            marks += (marks.empty() ? "" : "; ") + t.name;
+        row.push_back(marks);
+      }
+      rows.push_back(std::move(row));
+    }
+  return io::FormatCsv(header, rows);
+}
+
+void WriteAirFiles(const std::filesystem::path& out, const core::Case& c,
+                   const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                   const std::vector<MarkedTone>& tones, const std::string& air_forces_file,
+                   const std::string& map_title) {
+  if (c.output.probes)
+    io::WriteFileAtomically(out / "probes.csv", acoustics::ProbesCsv(*r.recorder));
+  io::WriteFileAtomically(out / "spectra.csv", SpectraCsv(r, a, tones));
+  io::WriteFileAtomically(out / air_forces_file, AirForcesCsv(r));
+  if (r.spl_map) {
+    io::WriteFileAtomically(out / "spl_map.csv", acoustics::SplMapCsv(*r.spl_map));
+    io::WriteFileAtomically(out / "spl_map.svg",
+                            acoustics::SplMapSvg(*r.spl_map, r.envelope, map_title, r.probes));
+  }
+  if (!r.snapshots.empty()) {
+    io::CreateOutputDirectory(out / "fields");
+    std::vector<io::PvdEntry> entries;
+    for (std::size_t s = 0; s < r.snapshots.size(); ++s) {
+      const std::string name = fmt::format("air_{:04d}.vtr", s);
+      io::WriteVtr(out / "fields" / name, AirField(r.snapshots[s]));
+      entries.push_back({r.snapshots[s].time_s, name});
+    }
+    io::WritePvd(out / "fields" / "air.pvd", entries);
+  }
+}
+
+nlohmann::json RegridsJson(const fsi::AirRunResult& r) {
+  nlohmann::json regrids = nlohmann::json::array();
+  for (const auto& g : r.regrids)
+    regrids.push_back({{"time_s", g.time_s},
+                       {"cells_before", g.cells_before},
+                       {"cells_after", g.cells_after},
+                       {"h_ep_iterations", g.iterations},
+                       {"h_ep_mm", 1e3 * g.h_ep_m},
+                       {"converged", g.converged},
+                       {"message", g.message},
+                       {"seconds", g.seconds}});
+  return regrids;
+}
+
+nlohmann::json AirJson(const fsi::AirRunResult& r) {
+  return {{"cells", r.cells},
+          {"ghost_cells", r.ghost_cells},
+          {"min_spacing_mm", 1e3 * r.min_spacing_m},
+          {"wave_spacing_mm", 1e3 * r.domain.wave_spacing_m},
+          {"steps", r.steps},
+          {"mean_step_s", r.mean_step_s},
+          {"revolution_s", r.revolution_s}};
+}
+
+void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a) {
+  fmt::print("\n  microphone                 dB(A)  dB(A) 500–2500 Hz\n");
+  for (std::size_t p = 0; p < a.size(); ++p)
+    fmt::print("  {:24} {:7.1f}  {:7.1f}\n", r.probes[p].name, a[p].overall_weighted_dB,
+               a[p].band_limited_weighted_dB);
+}
+
+}  // namespace tpn::cli

@@ -1,0 +1,43 @@
+// What `tpn air` and `tpn run` both write about the air: the microphones' records and spectra,
+// the SPL map, the air-field snapshots, and the air's part of summary.json.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "acoustics/analysis.hpp"
+#include "core/case.hpp"
+#include "fsi/air_run.hpp"
+
+namespace tpn::cli {
+
+// Every microphone's record through the case's band (run.fmin_Hz … run.fmax_Hz).
+std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r);
+
+// spectra.csv: microphone, band_Hz, power_Pa2, level_dB, level_dBA and, when tones are given,
+// a column `artefact` naming the tones (e.g. "element passing ×2") that fall in the band.
+struct MarkedTone {
+  double frequency_Hz = 0;
+  std::string name;
+};
+std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                       const std::vector<MarkedTone>& tones = {});
+
+// Writes probes.csv (if output.probes), spectra.csv, air_forces_file (the air's force on the
+// tire), spl_map.csv|svg (if the run made a map, titled map_title) and fields/air.pvd + .vtr
+// (if it took snapshots) into `out`, which must exist.
+void WriteAirFiles(const std::filesystem::path& out, const core::Case& c,
+                   const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                   const std::vector<MarkedTone>& tones, const std::string& air_forces_file,
+                   const std::string& map_title);
+
+// summary.json parts: the regrids and the air's grid and steps.
+nlohmann::json RegridsJson(const fsi::AirRunResult& r);
+nlohmann::json AirJson(const fsi::AirRunResult& r);
+
+// The table of levels printed at the end of a run.
+void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a);
+
+}  // namespace tpn::cli
