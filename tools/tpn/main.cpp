@@ -22,8 +22,9 @@ int RunTpn(int argc, char** argv) {
       "`modes` (natural modes of the inflated tire on its rim), `frf` (its point\n"
       "mobility at the crown), `footprint` (static contact patches under load), `roll`\n"
       "(the rolling tire in time: forces, tread motion), `air` (the air around the rigid\n"
-      "rolling tire: probes, spectra, SPL map) and `verify acoustics` (the air solver against\n"
-      "analytic references)."};
+      "rolling tire: probes, spectra, SPL map), `run` (the rolling tire with the air around\n"
+      "it, one-way coupled: spectra and dB(A) at the microphones) and `verify acoustics` (the\n"
+      "air solver against analytic references)."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
