@@ -1,9 +1,9 @@
-// `tpn verify acoustics [--preset quick|standard] [--only CASE,…] [--out DIR]`: the air solver's
-// verification cases (fluid/verification.hpp, fluid/verification_radiation.hpp, fluid/les.hpp)
-// against their analytic references, so that a user can check the solver on their own machine.
-// Prints one row per check (computed, reference, error, tolerance, ok) and writes
-// verify_acoustics.csv and summary.json. Exit status 0 if every check passes, 1 if any fails,
-// 2 for bad options (nothing run, nothing written).
+// `tpn verify acoustics|coupling [--preset quick|standard] [--only CASE,…] [--out DIR]`: the air
+// solver's verification cases (fluid/verification.hpp, fluid/verification_radiation.hpp,
+// fluid/les.hpp) or the coupling's (fsi/verification_piston.hpp) against their analytic
+// references, so that a user can check them on their own machine. Prints one row per check
+// (computed, reference, error, tolerance, ok) and writes verify_<what>.csv and summary.json. Exit
+// status 0 if every check passes, 1 if any fails, 2 for bad options (nothing run, nothing written).
 //
 // The tolerances are those of tests/verification/fluid and tests/unit/fluid/les_test.cpp (issue
 // 5 and the radiation issue); quick runs the tests' sizes, standard finer grids of the same
@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_options.hpp"
@@ -28,6 +29,7 @@
 #include "fluid/les.hpp"
 #include "fluid/verification.hpp"
 #include "fluid/verification_radiation.hpp"
+#include "fsi/verification_piston.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "tpn_version.hpp"
@@ -186,6 +188,80 @@ std::vector<Row> SmagorinskyRows() {
           Check("Smagorinsky", "mu_t, rigid rotation (Pa s)", rigid, 0.0, rigid, "Pa s", 0.0)};
 }
 
+// The partitioned coupling (fsi/coupling.hpp) on the piston closing an anechoic air tube, against
+// the radiation-damped oscillator m ẍ + ρ0 c ẋ + k x = 0 (fsi/verification_piston.hpp).
+std::vector<Row> PistonRows(const Preset& p) {
+  // Issue 6's coupling suite. Air of Table 4.2, f0 = 500 Hz, ζ = 0.1, four periods; the thesis's
+  // tolerances (0.1 %, 15 iterations): max |x − x_exact| ≤ 1 % of x0 at 40 cells per wavelength.
+  fsi::PistonAirOptions o;
+  o.cells_per_wavelength = p.name == "quick" ? 40.0 : 80.0;
+  const fsi::PistonAirResult r = fsi::SolvePistonAir(o);
+  return {Check("piston-air tube",
+                fmt::format("max |x - x_exact| / x0, {:g} cells per wavelength",
+                            o.cells_per_wavelength),
+                r.max_error_relative, 0.0, 100.0 * r.max_error_relative, "%", 1.0, Bound::kUpper),
+          Check("piston-air tube", "steps not converged in 15 iterations",
+                static_cast<double>(r.coupling.not_converged), 0.0,
+                static_cast<double>(r.coupling.not_converged), "", 0.0, Bound::kUpper)};
+}
+
+std::vector<Row> PistonOrderRows() {
+  // Design order 2 (leapfrog air, trapezoidal piston, second-order face pressure) at fixed
+  // Courant number, from 40 to 80 cells per wavelength with tight coupling tolerances; accepted
+  // above 1.7 (order + 0.3 > 2).
+  const auto error = [](double ppw) {
+    fsi::PistonAirOptions o;
+    o.cells_per_wavelength = ppw;
+    o.coupling.stress_tolerance = 1e-10;
+    o.coupling.displacement_tolerance = 1e-10;
+    o.coupling.max_iterations = 50;
+    return fsi::SolvePistonAir(o).max_error_relative;
+  };
+  const double order = std::log2(error(40.0) / error(80.0));
+  return {Check("piston-air tube", "observed order, 40 -> 80 cells per wavelength", order, 2.0,
+                order - 2.0, "", 0.3, Bound::kLower)};
+}
+
+std::vector<Row> AccelerationRows() {
+  // The accelerations change how the fixed point is reached, not where it is: plain, Aitken and
+  // IQN-ILS iteration to 1e-10 give the same motion (reference: plain iteration; tolerance
+  // 1e-6 of x0, far above the 1e-10 tolerances' effect).
+  fsi::PistonAirOptions o;
+  o.coupling.stress_tolerance = 1e-10;
+  o.coupling.displacement_tolerance = 1e-10;
+  o.coupling.max_iterations = 50;
+  std::vector<Row> rows;
+  o.coupling.acceleration = fsi::Acceleration::kNone;
+  const fsi::PistonAirResult plain = fsi::SolvePistonAir(o);
+  for (const auto& [name, a] : {std::pair{"Aitken", fsi::Acceleration::kAitken},
+                                std::pair{"IQN-ILS", fsi::Acceleration::kIqnIls}}) {
+    o.coupling.acceleration = a;
+    const fsi::PistonAirResult r = fsi::SolvePistonAir(o);
+    double worst = 0.0;
+    for (std::size_t s = 0; s < plain.displacement_m.size(); ++s)
+      worst = std::max(worst, std::abs(r.displacement_m[s] - plain.displacement_m[s]));
+    worst /= o.initial_displacement_m;
+    rows.push_back(
+        Check("piston-air tube",
+              fmt::format("{} vs plain iteration, max |dx| / x0 (mean {:.2f} iterations)", name,
+                          r.coupling.MeanIterations()),
+              worst, 0.0, worst, "", 1e-6, Bound::kUpper));
+  }
+  return rows;
+}
+
+std::vector<Case> CouplingCases(const Preset& p) {
+  return {
+      {"piston",
+       fmt::format("piston closing an air tube, {} cells per wavelength",
+                   p.name == "quick" ? 40 : 80),
+       [p] { return PistonRows(p); }},
+      {"piston-order", "piston-air tube, observed order (40, 80 cells per wavelength)",
+       PistonOrderRows},
+      {"accelerations", "piston-air tube, plain vs Aitken vs IQN-ILS iteration", AccelerationRows},
+  };
+}
+
 std::vector<Case> AllCases(const Preset& p) {
   const auto ppw = [](const std::vector<double>& v) {
     std::string s;
@@ -275,16 +351,17 @@ std::string RowsCsv(const std::vector<Row>& rows) {
 
 int RunVerifyCommand(const VerifyArgs& args) {
   const auto t0 = core::Clock::now();
-  if (args.what != "acoustics")
-    throw OptionError("WHAT", args.what, "nothing to verify by that name", "acoustics");
+  if (args.what != "acoustics" && args.what != "coupling")
+    throw OptionError("WHAT", args.what, "nothing to verify by that name", "acoustics, coupling");
   const Preset preset = MakePreset(args.preset);
-  const std::vector<Case> cases = SelectCases(AllCases(preset), args.only);
-  const std::filesystem::path out = args.out.empty()
-                                        ? std::filesystem::path("results") / "verify_acoustics"
-                                        : std::filesystem::path(args.out);
+  const std::vector<Case> cases =
+      SelectCases(args.what == "acoustics" ? AllCases(preset) : CouplingCases(preset), args.only);
+  const std::string table = "verify_" + args.what;
+  const std::filesystem::path out =
+      args.out.empty() ? std::filesystem::path("results") / table : std::filesystem::path(args.out);
   io::CreateOutputDirectory(out);  // before the runs: a bad folder fails in a second, not later
 
-  fmt::print("tpn verify acoustics, preset {}: {} case{}\n", preset.name, cases.size(),
+  fmt::print("tpn verify {}, preset {}: {} case{}\n", args.what, preset.name, cases.size(),
              cases.size() == 1 ? "" : "s");
   std::vector<Row> rows;
   nlohmann::json case_times = nlohmann::json::array();
@@ -326,12 +403,13 @@ int RunVerifyCommand(const VerifyArgs& args) {
   j["rows"] = std::move(jrows);
   j["passed"] = failed == 0;
   j["total_seconds"] = total_s;
-  io::WriteFileAtomically(out / "verify_acoustics.csv", RowsCsv(rows));
+  io::WriteFileAtomically(out / (table + ".csv"), RowsCsv(rows));
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
   PrintTable(rows);
-  fmt::print("\n{} of {} checks passed in {:.1f} s; wrote {}/verify_acoustics.csv, summary.json\n",
-             rows.size() - static_cast<std::size_t>(failed), rows.size(), total_s, out.string());
+  fmt::print("\n{} of {} checks passed in {:.1f} s; wrote {}/{}.csv, summary.json\n",
+             rows.size() - static_cast<std::size_t>(failed), rows.size(), total_s, out.string(),
+             table);
   return failed == 0 ? 0 : 1;
 }
 
@@ -343,17 +421,20 @@ Runner AddVerifyCommand(CLI::App& app) {
       "Runs the solver's verification cases against analytic references and prints computed,\n"
       "reference, error and tolerance per check. `tpn verify acoustics`: the air solver (Tam's\n"
       "pulse and its order, the sponge's echo, a monopole above the rigid ground, a pulsating\n"
-      "sphere, the Taylor-Green vortex, the Smagorinsky model). Writes verify_acoustics.csv and\n"
-      "summary.json. Exit status 0 if every check passes, 1 if any fails, 2 for bad options.");
+      "sphere, the Taylor-Green vortex, the Smagorinsky model). `tpn verify coupling`: the\n"
+      "partitioned coupling of Eq 4.14-4.20 on a piston closing an anechoic air tube (error,\n"
+      "order, the accelerations). Writes verify_<what>.csv and summary.json. Exit status 0 if\n"
+      "every check passes, 1 if any fails, 2 for bad options.");
   auto a = std::make_shared<VerifyArgs>();
-  cmd->add_option("WHAT", a->what, "What to verify: acoustics")->required();
+  cmd->add_option("WHAT", a->what, "What to verify: acoustics or coupling")->required();
   cmd->add_option("--preset", a->preset,
                   "quick (the test suite's sizes, ≈ 10 s on 2 cores) or standard (finer, ≈ 1 min)");
   cmd->add_option("--only", a->only,
-                  "Run only these cases (comma-separated): pulse, sponge, ground-monopole, sphere, "
-                  "taylor-green, smagorinsky")
+                  "Run only these cases (comma-separated). acoustics: pulse, sponge, "
+                  "ground-monopole, sphere, taylor-green, smagorinsky; coupling: piston, "
+                  "piston-order, accelerations")
       ->delimiter(',');
-  cmd->add_option("--out", a->out, "Output folder (default: results/verify_acoustics/)");
+  cmd->add_option("--out", a->out, "Output folder (default: results/verify_<what>/)");
   return [a]() { return RunVerifyCommand(*a); };
 }
 

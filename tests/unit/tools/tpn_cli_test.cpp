@@ -638,12 +638,27 @@ TEST(TpnCli, VerifyAcousticsQuickPassesEveryCheckAndWritesCsvAndSummary) {
   EXPECT_FALSE(j["tpn_version"].get<std::string>().empty());
 }
 
+TEST(TpnCli, VerifyCouplingPassesThePistonAirChecksAndWritesCsv) {
+  Scratch s("verify_coupling");
+  const CommandResult run = Tpn("verify coupling --out v", s.dir());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  std::ifstream csv(s.dir() / "v/verify_coupling.csv");
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 5);  // error, convergence, order, two accelerations
+  EXPECT_NE(run.out.find("5 of 5 checks passed"), std::string::npos) << run.out;
+  const CommandResult only = Tpn("verify coupling --only pulse", s.dir());
+  EXPECT_EQ(only.status, 2);
+  EXPECT_NE(only.err.find("piston-order"), std::string::npos) << only.err;
+}
+
 TEST(TpnCli, VerifyRejectsUnknownTargetsPresetsAndCasesWithExitTwo) {
   Scratch s("verify_bad");
   const CommandResult what = Tpn("verify nonsense", s.dir());
   EXPECT_EQ(what.status, 2);
   EXPECT_NE(what.err.find("nonsense"), std::string::npos) << what.err;
-  EXPECT_NE(what.err.find("accepted: acoustics"), std::string::npos) << what.err;
+  EXPECT_NE(what.err.find("accepted: acoustics, coupling"), std::string::npos) << what.err;
   const CommandResult preset = Tpn("verify acoustics --preset fine", s.dir());
   EXPECT_EQ(preset.status, 2);
   EXPECT_NE(preset.err.find("quick or standard"), std::string::npos) << preset.err;
