@@ -31,10 +31,12 @@ struct AirArgs {
   bool in_air = false;
   bool spl_map = false;
   int snapshots = 0;
+  int threads = 0;
 };
 
 int RunAirCommand(const AirArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
+  const auto threads = ThreadLimit(args.threads);
   core::Case c = core::LoadCase(args.case_file);
   ApplyPresetOption(args.preset, c.mesh);
   if (!std::isnan(args.speed_kmh)) {
@@ -142,6 +144,7 @@ Runner AddAirCommand(CLI::App& app) {
   cmd->add_option("--snapshots", a->snapshots, "Air-field snapshots written while recording (0)");
   cmd->add_option("--preset", a->preset,
                   "Mesh preset, overriding the case: quick, standard or fine");
+  cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores)");
   cmd->add_option("--out", a->out, "Output folder (default: results/<case name>/air/)");
   return [a]() { return RunAirCommand(*a); };
 }

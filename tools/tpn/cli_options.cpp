@@ -26,4 +26,13 @@ void ApplyPresetOption(const std::string& name, core::MeshSpec& mesh) {
   throw OptionError("--preset", name, "unknown mesh preset", "quick, standard or fine");
 }
 
+std::unique_ptr<tbb::global_control> ThreadLimit(int threads) {
+  if (threads < 0 || threads > 1024)
+    throw OptionError("--threads", std::to_string(threads), "out of range",
+                      "1 to 1024 (0 = all cores)");
+  if (threads == 0) return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               static_cast<std::size_t>(threads));
+}
+
 }  // namespace tpn::cli

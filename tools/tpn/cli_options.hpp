@@ -1,6 +1,10 @@
-// Small pieces the commands share: the message of a bad command-line option, and --preset.
+// Small pieces the commands share: the message of a bad command-line option, --preset and
+// --threads.
 #pragma once
 
+#include <tbb/global_control.h>
+
+#include <memory>
 #include <string>
 
 #include "core/case.hpp"
@@ -14,5 +18,9 @@ core::InputError OptionError(std::string option, std::string value, std::string 
 
 // --preset quick|standard|fine over the case's [mesh] preset; an empty name keeps the case's.
 void ApplyPresetOption(const std::string& name, core::MeshSpec& mesh);
+
+// The --threads option: a oneTBB limit of `threads` workers for as long as the returned object
+// lives (0: no limit, all cores). Throws an OptionError outside 0 … 1024.
+std::unique_ptr<tbb::global_control> ThreadLimit(int threads);
 
 }  // namespace tpn::cli

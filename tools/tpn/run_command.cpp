@@ -5,7 +5,6 @@
 // pavement on the tire, the hub), air_forces.csv, footprint.csv, spl_map.csv|svg and
 // fields/air.pvd.
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
@@ -49,13 +48,7 @@ std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, do
 
 int RunRunCommand(const RunArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (args.threads < 0 || args.threads > 1024)
-    throw OptionError("--threads", std::to_string(args.threads), "out of range",
-                      "1 to 1024 (0 = all cores)");
-  std::unique_ptr<tbb::global_control> threads;
-  if (args.threads > 0)
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(args.threads));
+  const auto threads = ThreadLimit(args.threads);
   core::Case c = core::LoadCase(args.case_file);
   ApplyPresetOption(args.preset, c.mesh);
   if (args.spl_map) c.output.spl_map = true;
