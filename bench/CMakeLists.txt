@@ -55,3 +55,9 @@ add_executable(bench_air bench_air.cpp)
 target_link_libraries(bench_air PRIVATE tpn::fsi tpn::fluid tpn::core fmt::fmt TBB::tbb
                                         tpn_build_flags)
 target_compile_definitions(bench_air PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-run timer of the coupled analysis (issue 6 budgets: one standard revolution ≤ 15 min,
+# the speed-up from 1 to 2 threads ≥ 1.7×), with the thesis's 150 hours as the ratio's reference.
+add_executable(bench_run bench_run.cpp)
+target_link_libraries(bench_run PRIVATE tpn::fsi tpn::core fmt::fmt TBB::tbb tpn_build_flags)
+target_compile_definitions(bench_run PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
