@@ -37,14 +37,18 @@ constexpr int kStableStepInterval = 20;
 }  // namespace
 
 AirModel::AirModel(const core::Case& c, fluid::BodySurface body,
-                   const acoustics::TireEnvelope& envelope, AirModelSchedule times,
+                   const acoustics::TireEnvelope& envelope, AirModelSchedule schedule,
                    AirProgress progress, AirRunResult& result)
-    : case_(c), times_(times), say_(std::move(progress)), result_(result), body_(std::move(body)) {
+    : case_(c),
+      schedule_(schedule),
+      say_(std::move(progress)),
+      result_(result),
+      body_(std::move(body)) {
   const auto say = [&](const std::string& line) {
     if (say_) say_(line);
   };
   result.envelope = envelope;
-  result.revolution_s = times.revolution_s;
+  result.revolution_s = schedule.revolution_s;
   result.probes = acoustics::PlaceMicrophones(c.microphones, envelope);
   for (auto& p : acoustics::ThesisCollectionPoints(envelope)) result.probes.push_back(p);
   result.domain = AirDomainFor(c, envelope, result.probes);
@@ -75,11 +79,12 @@ AirModel::AirModel(const core::Case& c, fluid::BodySurface body,
     so.y_max_m = std::min(so.y_max_m, d.tire_hi_m.y());
     result.spl_map.emplace(so, envelope);
   }
-  next_regrid_s_ = times.revolution_s / 8.0;
-  regrid_interval_s_ = c.mesh.air_adapt_interval_revolutions * times.revolution_s;
-  snapshot_interval_s_ =
-      times.snapshots > 0 ? (times.end_s - times.record_start_s) / times.snapshots : 0.0;
-  next_snapshot_s_ = times.record_start_s;
+  next_regrid_s_ = schedule.revolution_s / 8.0;
+  regrid_interval_s_ = c.mesh.air_adapt_interval_revolutions * schedule.revolution_s;
+  snapshot_interval_s_ = schedule.snapshots > 0
+                             ? (schedule.end_s - schedule.record_start_s) / schedule.snapshots
+                             : 0.0;
+  next_snapshot_s_ = schedule.record_start_s;
   pressures_.resize(result.probes.size());
   dt_ = solver_->StableStep();
 }
@@ -125,7 +130,7 @@ void AirModel::Regrid() {
 
 void AirModel::AdvanceTo(double t_s) {
   const auto start = core::Clock::now();
-  const double t_end = std::min(t_s, times_.end_s);
+  const double t_end = std::min(t_s, schedule_.end_s);
   while (solver_->Time_s() < t_end - 1e-12) {
     if (++steps_since_dt_ >= kStableStepInterval) {
       dt_ = solver_->StableStep();
@@ -135,7 +140,7 @@ void AirModel::AdvanceTo(double t_s) {
     solver_->Step(step);
     ++result_.steps;
     const double t = solver_->Time_s();
-    if (t >= times_.record_start_s) {
+    if (t >= schedule_.record_start_s) {
       for (std::size_t p = 0; p < result_.probes.size(); ++p)
         pressures_[p] = solver_->InterpolatePressure_Pa(result_.probes[p].position_m);
       result_.recorder->Record(t, pressures_);
@@ -158,20 +163,20 @@ void AirModel::AdvanceTo(double t_s) {
     // left through the sponge: one regrid at 70 km/h on the quick grid puts ≈ 10 Pa rms at the
     // CPX microphone for a tenth of a revolution, against < 0.1 Pa without regrids.
     if (next_regrid_s_ > 0 && !case_.mesh.air_adapt_while_recording &&
-        next_regrid_s_ > times_.record_start_s - 0.1 * times_.revolution_s)
+        next_regrid_s_ > schedule_.record_start_s - 0.1 * schedule_.revolution_s)
       next_regrid_s_ = -1.0;
     if (next_regrid_s_ > 0 && t >= next_regrid_s_) {
       Regrid();
       next_regrid_s_ = regrid_interval_s_ > 0 ? next_regrid_s_ + regrid_interval_s_ : -1.0;
     }
     const double elapsed = air_s_ + core::SecondsSince(start);
-    if (say_ && elapsed - last_report_s_ > times_.progress_interval_s) {
+    if (say_ && elapsed - last_report_s_ > schedule_.progress_interval_s) {
       last_report_s_ = elapsed;
       const double rate = result_.steps / elapsed;
-      const double eta = (times_.end_s - t) / std::max(dt_, 1e-12) / std::max(rate, 1e-9);
+      const double eta = (schedule_.end_s - t) / std::max(dt_, 1e-12) / std::max(rate, 1e-9);
       say_(fmt::format("{} t = {:.4f} / {:.4f} s, {:.0f} steps/s, ETA {:.0f} s",
-                       t < times_.record_start_s ? "settling" : "recording", t, times_.end_s, rate,
-                       eta));
+                       t < schedule_.record_start_s ? "settling" : "recording", t, schedule_.end_s,
+                       rate, eta));
     }
   }
   air_s_ += core::SecondsSince(start);

@@ -56,7 +56,7 @@ class AirModel {
   void Regrid();
 
   const core::Case& case_;
-  AirModelSchedule times_;
+  AirModelSchedule schedule_;
   AirProgress say_;
   AirRunResult& result_;
   fluid::BodySurface body_;

@@ -40,6 +40,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   };
   CoupledRunResult result;
   const structure::TireStructure tire = structure::BuildTireStructure(c);
+  result.circumferential_divisions = tire.mesh.circumferential_divisions;
   const pavement::Surface surface =
       pavement::SurfaceFromCase(c.pavement, c.source_file.parent_path());
   contact::RollingOptions ro;

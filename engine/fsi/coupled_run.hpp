@@ -37,6 +37,7 @@ struct CoupledRunOptions {
 struct CoupledRunResult {
   contact::RollingResult rolling;        // footprint, forces, hub, contact of the structure
   AirRunResult air;                      // microphones, map, regrids, air statistics
+  int circumferential_divisions = 0;     // of the tire mesh: the element-passing tone's N
   int air_steps_per_structure_step = 0;  // the most sub-steps taken
   double total_s = 0;                    // wall clock
 };

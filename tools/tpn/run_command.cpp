@@ -20,7 +20,6 @@
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "rolling_outputs.hpp"
-#include "structure/tire_structure.hpp"
 #include "tpn_version.hpp"
 
 namespace tpn::cli {
@@ -75,7 +74,7 @@ int RunRunCommand(const RunArgs& args) {
   });
   const fsi::AirRunResult& air = r.air;
   const auto analyses = AnalyseAir(c, air);
-  const int stations = structure::BuildTireStructure(c).mesh.circumferential_divisions;
+  const int stations = r.circumferential_divisions;
   const auto tones = ElementPassingTones(stations, r.rolling.mean_omega_rad_s, c.run.fmax_Hz);
 
   io::CreateOutputDirectory(out);

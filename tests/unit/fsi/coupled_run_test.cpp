@@ -9,7 +9,6 @@
 #include "acoustics/probes.hpp"
 #include "core/case.hpp"
 #include "fsi/coupled_run.hpp"
-#include "structure/tire_structure.hpp"
 
 namespace tpn::fsi {
 namespace {
@@ -38,7 +37,7 @@ TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
   const auto loudest =
       std::max_element(bands.begin(), bands.end(),
                        [](const auto& a, const auto& b) { return a.weighted_dB < b.weighted_dB; });
-  const int stations = structure::BuildTireStructure(c).mesh.circumferential_divisions;
+  const int stations = r.circumferential_divisions;
   ASSERT_EQ(stations, 24);
   const double passing_Hz = stations * r.rolling.mean_omega_rad_s / (2.0 * std::numbers::pi);
   bool harmonic = false;
