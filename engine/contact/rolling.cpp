@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -85,15 +87,67 @@ RollingSetup SetupFromCase(const core::OperatingPoint& op) {
   return s;
 }
 
-RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface& surface,
-                   const RollingSetup& setup, const RollingOptions& options,
-                   const RollingProgress& progress, const RollingObserver& observer) {
-  const Clock::time_point start = Clock::now();
-  ThrowIfInvalid(setup, options, tire);
-  auto say = [&](const std::string& s) {
-    if (progress) progress(s);
-  };
+// Everything a rolling run keeps between steps. Heap-held: the contact callback of the
+// integrator's problem points at it.
+struct RollingRun::Impl {
+  const structure::TireStructure& tire;
+  const pavement::Surface& surface;
+  RollingSetup setup;
+  RollingOptions options;
+  RollingProgress progress;
+  Clock::time_point start = Clock::now();
   RollingResult result;
+  bool free_hub = false;
+  double omega_rad_s = 0.0;
+
+  structure::CorotationalModel cr;
+  structure::LumpedMass mass;
+  pavement::PavementMotion motion;
+  // The state the integrator's contact callback reads and changes: Mark() and Rewind() keep
+  // and restore it with the integrator's.
+  struct Dynamic {
+    ContactHistory history;
+    double height_m = 0.0;
+    double heave_velocity = 0.0;
+    ContactEvaluation last;
+  };
+  Dynamic now;
+  std::optional<structure::ExplicitIntegrator> integrator;
+  Dynamic marked_dynamic;
+  std::optional<structure::ExplicitIntegrator> marked_integrator;
+  std::vector<Eigen::Vector3d> external_forces_N;  // per model node, or empty
+
+  double heave_mass_kg = 0.0;
+  double heave_damping = 0.0;
+  double dt = 0.0;
+  int settle_steps = 0;
+  int record_steps = 0;
+  int sample_every = 1;
+  int done = 0;  // accepted steps
+  Clock::time_point last_report = Clock::now();
+  Clock::time_point run_start = Clock::now();
+  double fz_min = 1e300;
+  double fz_max = -1e300;
+  double omega_sum = 0.0;
+
+  Impl(const structure::TireStructure& t, const pavement::Surface& s, const RollingSetup& su,
+       const RollingOptions& o, RollingProgress p)
+      : tire(t),
+        surface(s),
+        setup(su),
+        options(o),
+        progress(std::move(p)),
+        cr(structure::MakeCorotationalModel(t.model, t.options.inflation.assembly)) {}
+
+  void Say(const std::string& line) const {
+    if (progress) progress(line);
+  }
+  void Start();
+  void Report();
+};
+
+void RollingRun::Impl::Start() {
+  ThrowIfInvalid(setup, options, tire);
 
   // 1. The static footprint at the load.
   result.footprint = SolveFootprints(tire, surface, {setup.load_N}, options.footprint, progress);
@@ -107,20 +161,17 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
   const bool given = std::isfinite(setup.free_rolling_omega_rad_s);
   result.effective_radius_m = given ? setup.speed_m_s / setup.free_rolling_omega_rad_s : estimate_m;
   result.effective_radius_estimated = !given;
-  const bool free_hub = setup.free_hub && setup.slip_ratio == 0.0;
-  const double omega_rad_s = (1.0 - setup.slip_ratio) * setup.speed_m_s / result.effective_radius_m;
+  free_hub = setup.free_hub && setup.slip_ratio == 0.0;
+  omega_rad_s = (1.0 - setup.slip_ratio) * setup.speed_m_s / result.effective_radius_m;
   result.omega_start_rad_s = omega_rad_s;
 
   // 3. The explicit model.
-  const structure::CorotationalModel cr =
-      structure::MakeCorotationalModel(tire.model, tire.options.inflation.assembly);
-  structure::LumpedMass mass = structure::LumpMass(tire.model, options.dynamics);
+  mass = structure::LumpMass(tire.model, options.dynamics);
   const double s2 = options.mass_scaling * options.mass_scaling;
   for (double& m : mass.translational_kg) m *= s2;
   for (double& m : mass.rotary_kg_m2) m *= s2;
   mass.total_kg *= s2;
 
-  pavement::PavementMotion motion;
   motion.kind = setup.turning;
   motion.speed_m_s = setup.speed_m_s;
   motion.turning_radius_m = setup.turning_radius_m;
@@ -128,25 +179,22 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
   motion.height_m = fp.pavement_height_m;
   // The static friction state, moved into the moving pavement's frame at t = 0 (the two frames
   // differ by the yaw α).
-  ContactHistory history = fp.history;
+  now.history = fp.history;
   {
     pavement::PavementMotion still;
     still.height_m = fp.pavement_height_m;
     const pavement::PavementPose from = pavement::PoseAt(still, 0.0);
     const pavement::PavementPose to = pavement::PoseAt(motion, 0.0);
-    for (NodeHistory& h : history)
+    for (NodeHistory& h : now.history)
       h.anchor_m = pavement::ToPavement(to, pavement::ToAxle(from, h.anchor_m));
   }
 
   // Load control: the pavement's heave (rolling.hpp).
   const double k_v = std::max(fp.vertical_stiffness_N_m, 1.0);
   const double omega_p = 2.0 * std::numbers::pi * options.pavement_heave_Hz;
-  const double heave_mass_kg = k_v / (omega_p * omega_p);
-  const double heave_damping = 2.0 * std::sqrt(k_v * heave_mass_kg);
-  double height_m = fp.pavement_height_m;
-  double heave_velocity = 0.0;
-  double dt = 0.0;  // set below, used by the callback
-  ContactEvaluation last;
+  heave_mass_kg = k_v / (omega_p * omega_p);
+  heave_damping = 2.0 * std::sqrt(k_v * heave_mass_kg);
+  now.height_m = fp.pavement_height_m;
 
   structure::ExplicitProblem problem;
   problem.pressures = tire.inflation;
@@ -157,19 +205,23 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
     problem.hub.rotary_inertia_kg_m2 *= s2;
   } else {
     problem.hub.mode = structure::HubMode::kPrescribed;
-    problem.hub.angular_velocity_rad_s = [omega_rad_s](double) { return omega_rad_s; };
+    const double omega = omega_rad_s;
+    problem.hub.angular_velocity_rad_s = [omega](double) { return omega; };
   }
-  problem.contact = [&](double time_s, const structure::ShellState& state,
-                        const std::vector<Eigen::Vector3d>&, Eigen::VectorXd* force) {
-    motion.height_m = height_m;
+  problem.contact = [this, &cs](double time_s, const structure::ShellState& state,
+                                const std::vector<Eigen::Vector3d>&, Eigen::VectorXd* force) {
+    motion.height_m = now.height_m;
     ContactEvaluation ev = EvaluateContact(cs, tire.model, state, surface,
-                                           pavement::PoseAt(motion, time_s), history, false);
-    history = ev.history;  // one evaluation per step: accepted at once
+                                           pavement::PoseAt(motion, time_s), now.history, false);
+    now.history = ev.history;  // one evaluation per step: accepted at once
     *force += ev.force;
+    for (std::size_t k = 0; k < external_forces_N.size(); ++k)
+      force->segment<3>(6 * static_cast<Eigen::Index>(k)) += external_forces_N[k];
     const double fz = ev.resultants.force_N.z();
-    heave_velocity += dt * (setup.load_N - fz - heave_damping * heave_velocity) / heave_mass_kg;
-    height_m += dt * heave_velocity;
-    last = std::move(ev);
+    now.heave_velocity +=
+        dt * (setup.load_N - fz - heave_damping * now.heave_velocity) / heave_mass_kg;
+    now.height_m += dt * now.heave_velocity;
+    now.last = std::move(ev);
   };
 
   const Eigen::SparseMatrix<double> k =
@@ -178,12 +230,12 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
       structure::EstimateStableStep(k, mass, structure::HeldNodes(problem), options.dynamics);
   dt = result.stable_step.chosen_s;
   result.time_step_s = dt;
-  say(fmt::format("explicit dynamics: {}{}", result.stable_step.BriefReport(),
+  Say(fmt::format("explicit dynamics: {}{}", result.stable_step.BriefReport(),
                   options.mass_scaling > 1.0
                       ? fmt::format(" (mass scaled ×{:g}², Δt ×{:g})", options.mass_scaling,
                                     options.mass_scaling)
                       : ""));
-  say(
+  Say(
       fmt::format("rolling at {:.1f} km/h: ω0 = {:.3f} rad/s ({} r_e = {:.4f} m{}), slip ratio "
                   "{:g}, slip angle {:.2f}°{}",
                   setup.speed_m_s * 3.6, omega_rad_s, free_hub ? "free hub from" : "prescribed,",
@@ -201,66 +253,124 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
   structure::InitialConditions initial;
   initial.state = fp.state;
   initial.spin_rad_s = omega_rad_s;
-  structure::ExplicitIntegrator integrator(cr, mass, std::move(problem), dynamics, dt, initial);
+  integrator.emplace(cr, mass, std::move(problem), dynamics, dt, initial);
 
   const double revolution_s = 2.0 * std::numbers::pi / omega_rad_s;
-  const int settle_steps =
-      static_cast<int>(std::ceil(options.settle_revolutions * revolution_s / dt));
-  const int record_steps =
-      std::max(1, static_cast<int>(std::ceil(options.revolutions * revolution_s / dt)));
-  const int sample_every =
-      std::max(1, static_cast<int>(std::lround(options.sample_interval_s / dt)));
-  Clock::time_point last_report = Clock::now();
-  const Clock::time_point run_start = Clock::now();
-  const int total_steps = settle_steps + record_steps;
-  auto report = [&](int done, bool recording) {
-    if (SecondsSince(last_report) < 2.0 && done != total_steps) return;
-    last_report = Clock::now();
-    const double rate = done / std::max(1e-9, SecondsSince(run_start));
-    say(
-        fmt::format("  {}: t = {:.4f} s of {:.4f} s, {:.0f} steps/s, ETA {:.0f} s, F = ({:.0f}, "
-                    "{:.0f}, {:.0f}) N, ω = {:.3f} rad/s",
-                    recording ? "recording" : "settling", integrator.Time(), total_steps * dt, rate,
-                    (total_steps - done) / std::max(rate, 1e-9), last.resultants.force_N.x(),
-                    last.resultants.force_N.y(), last.resultants.force_N.z(),
-                    integrator.Hub().angular_velocity_rad_s));
-  };
+  settle_steps = static_cast<int>(std::ceil(options.settle_revolutions * revolution_s / dt));
+  record_steps = std::max(1, static_cast<int>(std::ceil(options.revolutions * revolution_s / dt)));
+  sample_every = std::max(1, static_cast<int>(std::lround(options.sample_interval_s / dt)));
+  last_report = Clock::now();
+  run_start = Clock::now();
+}
 
-  for (int n = 1; n <= settle_steps; ++n) {
-    integrator.Step();
-    if (observer) observer(RollingFrame{integrator, cs, last, height_m, false});
-    report(n, false);
+void RollingRun::Impl::Report() {
+  const int total_steps = settle_steps + record_steps;
+  if (SecondsSince(last_report) < 2.0 && done != total_steps) return;
+  last_report = Clock::now();
+  const double rate = done / std::max(1e-9, SecondsSince(run_start));
+  Say(
+      fmt::format("  {}: t = {:.4f} s of {:.4f} s, {:.0f} steps/s, ETA {:.0f} s, F = ({:.0f}, "
+                  "{:.0f}, {:.0f}) N, ω = {:.3f} rad/s",
+                  done > settle_steps ? "recording" : "settling", integrator->Time(),
+                  total_steps * dt, rate, (total_steps - done) / std::max(rate, 1e-9),
+                  now.last.resultants.force_N.x(), now.last.resultants.force_N.y(),
+                  now.last.resultants.force_N.z(), integrator->Hub().angular_velocity_rad_s));
+}
+
+RollingRun::RollingRun(const structure::TireStructure& tire, const pavement::Surface& surface,
+                       const RollingSetup& setup, const RollingOptions& options,
+                       RollingProgress progress)
+    : impl_(std::make_unique<Impl>(tire, surface, setup, options, std::move(progress))) {
+  impl_->Start();
+}
+
+RollingRun::~RollingRun() = default;
+
+int RollingRun::SettleSteps() const {
+  return impl_->settle_steps;
+}
+int RollingRun::TotalSteps() const {
+  return impl_->settle_steps + impl_->record_steps;
+}
+int RollingRun::StepsDone() const {
+  return impl_->done;
+}
+double RollingRun::TimeStep_s() const {
+  return impl_->dt;
+}
+double RollingRun::RevolutionTime_s() const {
+  return 2.0 * std::numbers::pi / impl_->omega_rad_s;
+}
+const structure::ExplicitIntegrator& RollingRun::Integrator() const {
+  return *impl_->integrator;
+}
+const RollingResult& RollingRun::Partial() const {
+  return impl_->result;
+}
+
+void RollingRun::SetExternalForces(std::vector<Eigen::Vector3d> forces_N) {
+  impl_->external_forces_N = std::move(forces_N);
+}
+
+void RollingRun::Step() {
+  impl_->integrator->Step();
+}
+
+void RollingRun::Mark() {
+  Impl& m = *impl_;
+  if (m.marked_integrator)
+    *m.marked_integrator = *m.integrator;
+  else
+    m.marked_integrator.emplace(*m.integrator);
+  m.marked_dynamic = m.now;
+}
+
+void RollingRun::Rewind() {
+  Impl& m = *impl_;
+  if (!m.marked_integrator) return;
+  *m.integrator = *m.marked_integrator;
+  m.now = m.marked_dynamic;
+}
+
+RollingFrame RollingRun::Frame() const {
+  const Impl& m = *impl_;
+  return RollingFrame{*m.integrator, m.result.footprint.contact, m.now.last, m.now.height_m,
+                      m.done >= m.settle_steps};
+}
+
+void RollingRun::Accept() {
+  Impl& m = *impl_;
+  ++m.done;
+  if (m.done == m.settle_steps) m.result.settle_s = m.integrator->Time();
+  const int n = m.done - m.settle_steps;  // recorded steps so far
+  if (n > 0 && (n % m.sample_every == 0 || n == m.record_steps)) {
+    RollingSample s;
+    s.time_s = m.integrator->Time();
+    s.contact = m.now.last.resultants;
+    s.hub_omega_rad_s = m.integrator->Hub().angular_velocity_rad_s;
+    s.hub_torque_N_m = m.integrator->Hub().torque_N_m;
+    s.pavement_height_m = m.now.height_m;
+    s.energy_balance = m.integrator->Energies().balance_error;
+    m.result.samples.push_back(s);
+    m.result.mean_force_N += s.contact.force_N;
+    m.result.mean_moment_z_Nm += s.contact.moment_z_Nm;
+    m.omega_sum += s.hub_omega_rad_s;
+    m.fz_min = std::min(m.fz_min, s.contact.force_N.z());
+    m.fz_max = std::max(m.fz_max, s.contact.force_N.z());
   }
-  result.settle_s = integrator.Time();
-  double fz_min = 1e300;
-  double fz_max = -1e300;
-  double omega_sum = 0.0;
-  for (int n = 1; n <= record_steps; ++n) {
-    integrator.Step();
-    if (observer) observer(RollingFrame{integrator, cs, last, height_m, true});
-    if (n % sample_every == 0 || n == record_steps) {
-      RollingSample s;
-      s.time_s = integrator.Time();
-      s.contact = last.resultants;
-      s.hub_omega_rad_s = integrator.Hub().angular_velocity_rad_s;
-      s.hub_torque_N_m = integrator.Hub().torque_N_m;
-      s.pavement_height_m = height_m;
-      s.energy_balance = integrator.Energies().balance_error;
-      result.samples.push_back(s);
-      result.mean_force_N += s.contact.force_N;
-      result.mean_moment_z_Nm += s.contact.moment_z_Nm;
-      omega_sum += s.hub_omega_rad_s;
-      fz_min = std::min(fz_min, s.contact.force_N.z());
-      fz_max = std::max(fz_max, s.contact.force_N.z());
-    }
-    report(settle_steps + n, true);
-  }
+  m.Report();
+}
+
+RollingResult RollingRun::Finish() {
+  Impl& m = *impl_;
+  RollingResult& result = m.result;
+  if (m.settle_steps == 0) result.settle_s = 0.0;
   // F_z averaged over one element-passing period.
   {
     const double passing_s =
-        2.0 * std::numbers::pi / (tire.mesh.circumferential_divisions * std::abs(omega_rad_s));
+        2.0 * std::numbers::pi / (m.tire.mesh.circumferential_divisions * std::abs(m.omega_rad_s));
     const std::size_t window = std::max<std::size_t>(
-        1, static_cast<std::size_t>(std::lround(passing_s / (sample_every * dt))));
+        1, static_cast<std::size_t>(std::lround(passing_s / (m.sample_every * m.dt))));
     if (result.samples.size() > window) {
       const auto width = static_cast<double>(window);
       double lo = 1e300;
@@ -280,21 +390,34 @@ RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface
       result.fz_smoothed_fluctuation = (hi - lo) / mean;
     }
   }
-  const auto count = static_cast<double>(result.samples.size());
+  const auto count = static_cast<double>(std::max<std::size_t>(result.samples.size(), 1));
   result.mean_force_N /= count;
   result.mean_moment_z_Nm /= count;
-  result.mean_omega_rad_s = omega_sum / count;
-  result.fz_relative_fluctuation = (fz_max - fz_min) / result.mean_force_N.z();
-  if (free_hub) {
-    result.effective_radius_m = setup.speed_m_s / result.mean_omega_rad_s;
+  result.mean_omega_rad_s = m.omega_sum / count;
+  result.fz_relative_fluctuation = (m.fz_max - m.fz_min) / result.mean_force_N.z();
+  if (m.free_hub) {
+    result.effective_radius_m = m.setup.speed_m_s / result.mean_omega_rad_s;
     result.effective_radius_estimated = false;
   }
-  result.recorded_s = integrator.Time() - result.settle_s;
-  result.last_patch = TracePatch(ContactPatchGrid(tire.mesh, cs, last));
-  result.last_contact = std::move(last);
-  result.dynamics = integrator.Summary();
-  result.total_s = SecondsSince(start);
-  return result;
+  result.recorded_s = m.integrator->Time() - result.settle_s;
+  result.last_patch =
+      TracePatch(ContactPatchGrid(m.tire.mesh, result.footprint.contact, m.now.last));
+  result.last_contact = m.now.last;
+  result.dynamics = m.integrator->Summary();
+  result.total_s = SecondsSince(m.start);
+  return std::move(result);
+}
+
+RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface& surface,
+                   const RollingSetup& setup, const RollingOptions& options,
+                   const RollingProgress& progress, const RollingObserver& observer) {
+  RollingRun run(tire, surface, setup, options, progress);
+  while (run.StepsDone() < run.TotalSteps()) {
+    run.Step();
+    if (observer) observer(run.Frame());
+    run.Accept();
+  }
+  return run.Finish();
 }
 
 }  // namespace tpn::contact

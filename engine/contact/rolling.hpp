@@ -34,6 +34,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,47 @@ struct RollingResult {
 
 using RollingObserver = std::function<void(const RollingFrame&)>;
 using RollingProgress = std::function<void(const std::string&)>;
+
+// The run of Roll as an object stepped from outside: the coupled run (fsi/coupled_run.hpp) drives
+// it from its step graph. Roll() is this stepped to the end:
+//   RollingRun run(...);  while (run.StepsDone() < run.TotalSteps()) { run.Step(); run.Accept(); }
+// Step() advances the integrator (with its contact and the pavement's heave); Accept() counts the
+// step and samples it. Between the two, Rewind() undoes the steps since the last Mark(): the
+// partitioned coupling repeats a step under a new air traction (Eq 4.17–4.18).
+class RollingRun {
+ public:
+  // Stage 1 (the static footprint) and the explicit model. Throws as Roll does.
+  RollingRun(const structure::TireStructure& tire, const pavement::Surface& surface,
+             const RollingSetup& setup, const RollingOptions& options,
+             RollingProgress progress = {});
+  RollingRun(const RollingRun&) = delete;
+  RollingRun& operator=(const RollingRun&) = delete;
+  ~RollingRun();
+
+  [[nodiscard]] int SettleSteps() const;
+  [[nodiscard]] int TotalSteps() const;  // settling + recording
+  [[nodiscard]] int StepsDone() const;   // accepted
+  [[nodiscard]] double TimeStep_s() const;
+  [[nodiscard]] double RevolutionTime_s() const;  // 2π/ω0
+  [[nodiscard]] const structure::ExplicitIntegrator& Integrator() const;
+  // The result so far: the footprint of stage 1, the stable step, ω0, the samples.
+  [[nodiscard]] const RollingResult& Partial() const;
+
+  // Loads (N) added to the contact's, per model node, in every step until changed; empty: none.
+  void SetExternalForces(std::vector<Eigen::Vector3d> forces_N);
+  void Step();
+  void Mark();
+  void Rewind();
+  // The step just taken, as an observer of Roll sees it.
+  [[nodiscard]] RollingFrame Frame() const;
+  void Accept();
+  // The means, the patch and the summary. The run cannot step after this.
+  [[nodiscard]] RollingResult Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Rolls the tire (file comment). Throws core::InputError for invalid options or setup, or a graded
 // mesh; core::NumericalError if a stage fails (naming it), the last good state then lost only for

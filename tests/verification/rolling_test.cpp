@@ -132,5 +132,41 @@ TEST(Rolling, FootprintAndRollingDoNotDependOnTheThreadCount) {
   }
 }
 
+TEST(Rolling, RewindRepeatsAStepExactlyAndAnExternalLoadChangesIt) {
+  // The two-way coupling repeats a step from its mark (RollingRun::Mark/Rewind): the repeat must
+  // be the same step to the last bit, and a load added on the shell must change it.
+  RollingSetup setup;
+  RollingRun run(QuickTire(), pavement::Surface::Smooth(), setup, Options(0.7, 0.05, 0.0));
+  for (int n = 0; n < 20; ++n) {
+    run.Step();
+    run.Accept();
+  }
+  run.Mark();
+  run.Step();
+  const structure::ShellState first = run.Integrator().State();
+  const double fz_first = run.Frame().contact.resultants.force_N.z();
+  run.Rewind();
+  run.Step();
+  for (std::size_t i = 0; i < first.displacement_m.size(); ++i)
+    ASSERT_EQ(run.Integrator().State().displacement_m[i], first.displacement_m[i]) << i;
+  EXPECT_EQ(run.Frame().contact.resultants.force_N.z(), fz_first);
+  // Two steps from the mark without and with a load: the load enters the accelerations of the
+  // first step and the positions of the second.
+  run.Rewind();
+  run.Step();
+  run.Step();
+  const structure::ShellState unloaded = run.Integrator().State();
+  run.Rewind();
+  const auto nodes = QuickTire().model.nodes_m.size();
+  run.SetExternalForces(std::vector<Eigen::Vector3d>(nodes, Eigen::Vector3d(0.0, 0.0, 1.0)));
+  run.Step();
+  run.Step();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < unloaded.displacement_m.size(); ++i)
+    moved = std::max(
+        moved, (run.Integrator().State().displacement_m[i] - unloaded.displacement_m[i]).norm());
+  EXPECT_GT(moved, 0.0);
+}
+
 }  // namespace
 }  // namespace tpn::contact
