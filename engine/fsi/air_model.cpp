@@ -85,7 +85,6 @@ AirModel::AirModel(const core::Case& c, fluid::BodySurface body,
                              ? (schedule.end_s - schedule.record_start_s) / schedule.snapshots
                              : 0.0;
   next_snapshot_s_ = schedule.record_start_s;
-  pressures_.resize(result.probes.size());
   dt_ = solver_->StableStep();
 }
 
@@ -128,7 +127,47 @@ void AirModel::Regrid() {
   steps_since_dt_ = 0;
 }
 
-void AirModel::AdvanceTo(double t_s) {
+AirModel::Sample AirModel::Listen(double t_s, double step_s) const {
+  Sample sample;
+  sample.time_s = t_s;
+  sample.step_s = step_s;
+  sample.pressures_Pa.resize(result_.probes.size());
+  for (std::size_t p = 0; p < result_.probes.size(); ++p)
+    sample.pressures_Pa[p] = solver_->InterpolatePressure_Pa(result_.probes[p].position_m);
+  if (result_.spl_map) {
+    const auto& pts = result_.spl_map->Points();
+    sample.map_pressures_Pa.resize(pts.size());
+    for (std::size_t q = 0; q < pts.size(); ++q)
+      sample.map_pressures_Pa[q] =
+          result_.spl_map->InsideTire()[q] ? 0.0 : solver_->InterpolatePressure_Pa(pts[q]);
+  }
+  return sample;
+}
+
+void AirModel::Record(const Sample& sample) {
+  result_.recorder->Record(sample.time_s, sample.pressures_Pa);
+  if (result_.spl_map) result_.spl_map->Accumulate(sample.map_pressures_Pa, sample.step_s);
+}
+
+void AirModel::SnapshotOrRegridIfDue(double t) {
+  if (t >= schedule_.record_start_s && snapshot_interval_s_ > 0 && t >= next_snapshot_s_) {
+    result_.snapshots.push_back(Snapshot(*solver_));
+    next_snapshot_s_ += snapshot_interval_s_;
+  }
+  // Regrids while settling end 0.1 revolution before the recording, so that the last
+  // transfer's click (ρ and ρU interpolated onto the new grid, the body's staircase redrawn) has
+  // left through the sponge: one regrid at 70 km/h on the quick grid puts ≈ 10 Pa rms at the
+  // CPX microphone for a tenth of a revolution, against < 0.1 Pa without regrids.
+  if (next_regrid_s_ > 0 && !case_.mesh.air_adapt_while_recording &&
+      next_regrid_s_ > schedule_.record_start_s - 0.1 * schedule_.revolution_s)
+    next_regrid_s_ = -1.0;
+  if (next_regrid_s_ > 0 && t >= next_regrid_s_) {
+    Regrid();
+    next_regrid_s_ = regrid_interval_s_ > 0 ? next_regrid_s_ + regrid_interval_s_ : -1.0;
+  }
+}
+
+void AirModel::Advance(double t_s, bool trial) {
   const auto start = core::Clock::now();
   const double t_end = std::min(t_s, schedule_.end_s);
   while (solver_->Time_s() < t_end - 1e-12) {
@@ -140,46 +179,85 @@ void AirModel::AdvanceTo(double t_s) {
     solver_->Step(step);
     ++result_.steps;
     const double t = solver_->Time_s();
-    if (t >= schedule_.record_start_s) {
-      for (std::size_t p = 0; p < result_.probes.size(); ++p)
-        pressures_[p] = solver_->InterpolatePressure_Pa(result_.probes[p].position_m);
-      result_.recorder->Record(t, pressures_);
-      if (result_.spl_map) {
-        const auto& pts = result_.spl_map->Points();
-        map_pressures_.resize(pts.size());
-        for (std::size_t q = 0; q < pts.size(); ++q)
-          map_pressures_[q] =
-              result_.spl_map->InsideTire()[q] ? 0.0 : solver_->InterpolatePressure_Pa(pts[q]);
-        result_.spl_map->Accumulate(map_pressures_, step);
-      }
-      if (snapshot_interval_s_ > 0 && t >= next_snapshot_s_) {
-        result_.snapshots.push_back(Snapshot(*solver_));
-        next_snapshot_s_ += snapshot_interval_s_;
-      }
+    if (trial) {
+      // Kept until Commit(): the force sample too, so that a rewound trial leaves no trace.
+      if (t >= schedule_.record_start_s) pending_.push_back(Listen(t, step));
+      if (result_.steps % 50 == 0) pending_forces_.push_back({t, immersed_->Force_N()});
+      continue;
     }
+    if (t >= schedule_.record_start_s) Record(Listen(t, step));
     if (result_.steps % 50 == 0) result_.forces.push_back({t, immersed_->Force_N()});
-    // Regrids while settling end 0.1 revolution before the recording, so that the last
-    // transfer's click (ρ and ρU interpolated onto the new grid, the body's staircase redrawn) has
-    // left through the sponge: one regrid at 70 km/h on the quick grid puts ≈ 10 Pa rms at the
-    // CPX microphone for a tenth of a revolution, against < 0.1 Pa without regrids.
-    if (next_regrid_s_ > 0 && !case_.mesh.air_adapt_while_recording &&
-        next_regrid_s_ > schedule_.record_start_s - 0.1 * schedule_.revolution_s)
-      next_regrid_s_ = -1.0;
-    if (next_regrid_s_ > 0 && t >= next_regrid_s_) {
-      Regrid();
-      next_regrid_s_ = regrid_interval_s_ > 0 ? next_regrid_s_ + regrid_interval_s_ : -1.0;
-    }
-    const double elapsed = air_s_ + core::SecondsSince(start);
-    if (say_ && elapsed - last_report_s_ > schedule_.progress_interval_s) {
-      last_report_s_ = elapsed;
-      const double rate = result_.steps / elapsed;
-      const double eta = (schedule_.end_s - t) / std::max(dt_, 1e-12) / std::max(rate, 1e-9);
-      say_(fmt::format("{} t = {:.4f} / {:.4f} s, {:.0f} steps/s, ETA {:.0f} s",
-                       t < schedule_.record_start_s ? "settling" : "recording", t, schedule_.end_s,
-                       rate, eta));
-    }
+    SnapshotOrRegridIfDue(t);
+    Report(t, air_s_ + core::SecondsSince(start));
   }
   air_s_ += core::SecondsSince(start);
+}
+
+void AirModel::Report(double t, double elapsed_s) {
+  if (!say_ || elapsed_s - last_report_s_ <= schedule_.progress_interval_s) return;
+  last_report_s_ = elapsed_s;
+  const double rate = result_.steps / elapsed_s;
+  const double eta = (schedule_.end_s - t) / std::max(dt_, 1e-12) / std::max(rate, 1e-9);
+  say_(fmt::format("{} t = {:.4f} / {:.4f} s, {:.0f} steps/s, ETA {:.0f} s",
+                   t < schedule_.record_start_s ? "settling" : "recording", t, schedule_.end_s,
+                   rate, eta));
+}
+
+void AirModel::AdvanceTo(double t_s) {
+  Advance(t_s, false);
+}
+
+void AirModel::AdvanceTrial(double t_s) {
+  Advance(t_s, true);
+}
+
+void AirModel::Mark() {
+  marked_.state = solver_->state();
+  marked_.time_s = solver_->Time_s();
+  marked_.steps = result_.steps;
+  marked_.dt_s = dt_;
+  marked_.steps_since_dt = steps_since_dt_;
+  marked_.valid = true;
+  pending_.clear();
+  pending_forces_.clear();
+}
+
+void AirModel::Rewind() {
+  if (!marked_.valid) return;
+  solver_->mutable_state() = marked_.state;
+  solver_->SetTime(marked_.time_s);
+  result_.steps = marked_.steps;
+  dt_ = marked_.dt_s;
+  steps_since_dt_ = marked_.steps_since_dt;
+  pending_.clear();
+  pending_forces_.clear();
+}
+
+void AirModel::CommitSamples() {
+  const auto start = core::Clock::now();
+  for (const Sample& s : pending_) Record(s);
+  for (const auto& f : pending_forces_) result_.forces.push_back(f);
+  pending_.clear();
+  pending_forces_.clear();
+  marked_.valid = false;
+  air_s_ += core::SecondsSince(start);
+  Report(solver_->Time_s(), air_s_);
+}
+
+void AirModel::RegridIfDue() {
+  const auto start = core::Clock::now();
+  SnapshotOrRegridIfDue(solver_->Time_s());
+  air_s_ += core::SecondsSince(start);
+}
+
+std::vector<Eigen::Vector3d> AirModel::VertexForces_N() const {
+  const auto traction = immersed_->Traction_Pa();
+  const auto area = immersed_->TriangleAreas_m2();
+  std::vector<Eigen::Vector3d> f(body_.vertices_m.size(), Eigen::Vector3d::Zero());
+  for (std::size_t t = 0; t < traction.size(); ++t)
+    for (const int v : body_.triangles[t])
+      f[static_cast<std::size_t>(v)] += traction[t] * (area[t] / 3.0);
+  return f;
 }
 
 void AirModel::Finish() {

@@ -46,6 +46,19 @@ class AirModel {
   // Steps the air to t_s (≤ end_s) with steps at most the stable step, recording and regridding
   // on the way. Throws core::NumericalError if the air state fails (the last good state kept).
   void AdvanceTo(double t_s);
+  // The coupled run's steps (coupled_run.hpp). AdvanceTrial(t) steps as AdvanceTo does but
+  // keeps the microphones' samples pending and neither regrids nor snapshots. Mark() keeps the
+  // air's state and Rewind() returns to it, dropping what is pending (a coupling iteration).
+  // CommitSamples() records the pending samples; RegridIfDue() then adapts the grid or writes a
+  // field snapshot if one is due.
+  void AdvanceTrial(double t_s);
+  void Mark();
+  void Rewind();
+  void CommitSamples();
+  void RegridIfDue();
+  // The air's traction on the body shared out to its vertices (N): a third of each triangle's
+  // traction × area to each corner (the load the structure feels, Eq 4.15).
+  [[nodiscard]] std::vector<Eigen::Vector3d> VertexForces_N() const;
   [[nodiscard]] double Time_s() const;
   [[nodiscard]] double StableStep_s() const;
   [[nodiscard]] Eigen::Vector3d Force_N() const;  // of the air on the body, now
@@ -53,6 +66,25 @@ class AirModel {
   void Finish();
 
  private:
+  // The microphones' (and the map's) pressures after one step.
+  struct Sample {
+    double time_s = 0;
+    double step_s = 0;
+    std::vector<double> pressures_Pa, map_pressures_Pa;
+  };
+  struct Marked {
+    fluid::FlowState state;
+    double time_s = 0;
+    int steps = 0;
+    double dt_s = 0;
+    int steps_since_dt = 0;
+    bool valid = false;
+  };
+  void Advance(double t_s, bool trial);
+  [[nodiscard]] Sample Listen(double t_s, double step_s) const;
+  void Record(const Sample& sample);
+  void SnapshotOrRegridIfDue(double t_s);
+  void Report(double t_s, double elapsed_s);
   void Regrid();
 
   const core::Case& case_;
@@ -71,7 +103,9 @@ class AirModel {
   double next_snapshot_s_ = 0;
   double air_s_ = 0;  // wall clock in AdvanceTo
   double last_report_s_ = 0;
-  std::vector<double> pressures_, map_pressures_;
+  Marked marked_;
+  std::vector<Sample> pending_;
+  std::vector<AirForceSample> pending_forces_;
 };
 
 }  // namespace tpn::fsi

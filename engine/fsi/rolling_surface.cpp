@@ -32,9 +32,7 @@ void RollingSurface::Sample(const structure::ShellState& state,
                             const std::vector<Eigen::Vector3d>& accelerations,
                             double hub_angle_rad) {
   const int N = mesh_.circumferential_divisions, M = mesh_.meridional_nodes;
-  const double step_rad = 2.0 * std::numbers::pi / N;
-  // Stations the material has moved since the start (fractional).
-  const double shift = direction_ * (hub_angle_rad - start_angle_rad_) / step_rad;
+  const double shift = Shift(hub_angle_rad);
   const auto outer_velocity = [&](int id) {
     const auto k = static_cast<std::size_t>(id);
     const Eigen::Vector3d offset =
@@ -56,6 +54,38 @@ void RollingSurface::Sample(const structure::ShellState& state,
     }
   }
   // The disc centres are on the axle: at rest.
+}
+
+double RollingSurface::Shift(double hub_angle_rad) const {
+  // Stations the material has moved since the start (fractional).
+  const double step_rad = 2.0 * std::numbers::pi / mesh_.circumferential_divisions;
+  return direction_ * (hub_angle_rad - start_angle_rad_) / step_rad;
+}
+
+std::vector<Eigen::Vector3d> RollingSurface::NodeLoads(
+    const std::vector<Eigen::Vector3d>& vertex_forces_N, double hub_angle_rad,
+    int model_nodes) const {
+  std::vector<Eigen::Vector3d> loads(static_cast<std::size_t>(model_nodes),
+                                     Eigen::Vector3d::Zero());
+  const int N = mesh_.circumferential_divisions, M = mesh_.meridional_nodes;
+  const double shift = Shift(hub_angle_rad);
+  for (int j = 0; j < N; ++j) {
+    const double s = j - shift;
+    const double lo = std::floor(s);
+    const double f = s - lo;
+    const int j0 = ((static_cast<int>(lo) % N) + N) % N;
+    const int j1 = (j0 + 1) % N;
+    for (int m = 0; m < M; ++m) {
+      const Eigen::Vector3d& load = vertex_forces_N[static_cast<std::size_t>(mesh_.NodeId(j, m))];
+      loads[static_cast<std::size_t>(mesh_.NodeId(j0, m))] += (1.0 - f) * load;
+      loads[static_cast<std::size_t>(mesh_.NodeId(j1, m))] += f * load;
+    }
+  }
+  return loads;
+}
+
+void RollingSurface::SetVelocities(const std::vector<Eigen::Vector3d>& velocities_m_s) {
+  body_.velocities_m_s = velocities_m_s;
 }
 
 }  // namespace tpn::fsi

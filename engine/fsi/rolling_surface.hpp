@@ -42,9 +42,25 @@ class RollingSurface {
               const std::vector<Eigen::Vector3d>& angular_velocities,
               const std::vector<Eigen::Vector3d>& accelerations, double hub_angle_rad);
 
+  // Loads on the vertices (N) carried to the shell's nodes for the hub at hub_angle_rad: the
+  // transpose of Sample's interpolation, so that the loads do the same work on the nodes'
+  // velocities as on the vertices'. The moment of a load about the mid-surface (half the
+  // thickness times a few pascals) is left out, as is the load on the disc centres (the rim's).
+  // Returns `model_nodes` entries, zero but for the mesh nodes.
+  [[nodiscard]] std::vector<Eigen::Vector3d> NodeLoads(
+      const std::vector<Eigen::Vector3d>& vertex_forces_N, double hub_angle_rad,
+      int model_nodes) const;
+
+  // The vertices' velocities replaced (the coupling's iterate), accelerations kept.
+  void SetVelocities(const std::vector<Eigen::Vector3d>& velocities_m_s);
+
   [[nodiscard]] const fluid::BodySurface& Body() const { return body_; }
 
  private:
+  // The material under the vertices of station j: stations j0 = ⌊s⌋ mod N and j0 + 1 with
+  // weights 1 − f and f, s = j − shift.
+  [[nodiscard]] double Shift(double hub_angle_rad) const;
+
   const tire::ShellMesh& mesh_;
   fluid::BodySurface body_;
   double start_angle_rad_;

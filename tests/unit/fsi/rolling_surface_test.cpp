@@ -70,5 +70,40 @@ TEST(RollingSurface, FixedVerticesCarryTheRigidRotationOfTheMaterialPassingThem)
   }
 }
 
+TEST(RollingSurface, NodeLoadsAreTheTransposeOfTheVelocityInterpolation) {
+  // For any vertex loads F_v and node velocities v_n (translational, no spin of the director):
+  // Σ_v F_v · (interpolated v)_v = Σ_n (NodeLoads F)_n · v_n, and the total load is kept.
+  const core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  const structure::TireStructure tire = structure::BuildTireStructure(c);
+  const tire::ShellMesh& mesh = tire.mesh;
+  const auto n = static_cast<int>(tire.model.nodes_m.size());
+  const auto rest = structure::ShellState::AtRest(n);
+  RollingSurface surface(mesh, rest, 0.35, 0.1);
+  std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(n)),
+      zero(v.size(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i)
+    v[static_cast<std::size_t>(i)] = Eigen::Vector3d(std::sin(i), std::cos(3.0 * i), 0.5);
+  const double hub = 0.1 + 2.37 * 2.0 * std::numbers::pi / mesh.circumferential_divisions;
+  surface.Sample(rest, v, zero, zero, hub);
+  const auto& body = surface.Body();
+  std::vector<Eigen::Vector3d> f(body.vertices_m.size(), Eigen::Vector3d::Zero());
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < mesh.nodes_m.size(); ++i) {
+    f[i] = Eigen::Vector3d(std::cos(2.0 * i), 0.3, std::sin(5.0 * i));
+    total += f[i];
+  }
+  const auto loads = surface.NodeLoads(f, hub, n);
+  ASSERT_EQ(loads.size(), static_cast<std::size_t>(n));
+  double power_vertices = 0.0, power_nodes = 0.0;
+  Eigen::Vector3d total_nodes = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < f.size(); ++i) power_vertices += f[i].dot(body.velocities_m_s[i]);
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    power_nodes += loads[i].dot(v[i]);
+    total_nodes += loads[i];
+  }
+  EXPECT_NEAR(power_nodes, power_vertices, 1e-9 * std::abs(power_vertices));
+  EXPECT_LT((total_nodes - total).norm(), 1e-9 * total.norm());
+}
+
 }  // namespace
 }  // namespace tpn::fsi
