@@ -168,7 +168,8 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
               "Highest band analysed; the air mesh must carry it at 10 points per wavelength."),
       ChoiceKey("coupling", &R::coupling,
                 {{"two-way", Coupling::kTwoWay}, {"one-way", Coupling::kOneWay}},
-                "Fluid–structure coupling: two-way (Eq 4.14–4.20) or structure → air only."),
+                "Fluid–structure coupling: one-way (structure → air, the default: ~3× faster) "
+                "or two-way (Eq 4.14–4.20)."),
       IntegerKey("fsi_max_iterations", &R::fsi_max_iterations, 1, 200,
                  "Coupling iterations per step (15)."),
       RealKey("fsi_tolerance", &R::fsi_tolerance, "", 1.0, 1e-10, 0.5,

@@ -68,9 +68,9 @@ enum class AirAmbient {
 struct AirProperties {  // Table 4.2, air at 20 °C
   double temperature_C = 20.0;
   double kinematic_viscosity_m2_s = 1.51e-5;
-  double bulk_modulus_Pa = 142000.0;            // κ in ρ = ρ0(1 + p/κ)
-  double density_kg_m3 = 1.205;                 // ρ0
-  double smagorinsky_constant = 0.10;           // C of Eq 4.13
+  double bulk_modulus_Pa = 142000.0;   // κ in ρ = ρ0(1 + p/κ)
+  double density_kg_m3 = 1.205;        // ρ0
+  double smagorinsky_constant = 0.10;  // C of Eq 4.13
   AirAmbient ambient = AirAmbient::kHood;
   // The air domain: the box around the tire and the microphones, widened by margin_m, is the
   // interior Ω_i (cells ≤ λ/10 at run.fmax_Hz); the absorbing region Ω_e (sponge) of the given
@@ -119,8 +119,10 @@ struct RunControl {
   double settle_revolutions = 0.5;  // rolled before recording, to reach steady state
   double time_step_s = 2e-5;        // the thesis's step (§6.1)
   double fmin_Hz = 100.0;           // analysed band range; fmax also sets the air mesh (λ/10)
-  double fmax_Hz = 2500.0;  // the thesis's band top (§4.7.1, Eq 4.26: 500–2500 Hz)
-  Coupling coupling = Coupling::kTwoWay;
+  double fmax_Hz = 2500.0;          // the thesis's band top (§4.7.1, Eq 4.26: 500–2500 Hz)
+  // One-way by default: two-way repeats each step ~3 times (Eq 4.17–4.20 at 0.1 %) for a
+  // difference the README gives (the air's few pascals on a tread inflated to 190 kPa).
+  Coupling coupling = Coupling::kOneWay;
   int fsi_max_iterations = 15;  // Eq 4.17–4.18
   double fsi_tolerance = 1e-3;  // Eq 4.19–4.20, relative
   OnFailure on_fsi_failure = OnFailure::kStop;

@@ -11,6 +11,6 @@ tpn_add_module(NAME fsi
     coupled_run.cpp
     coupling.cpp
     verification_piston.cpp
-  DEPS tpn::fluid tpn::remesh tpn::acoustics tpn::contact tpn::structure tpn::pavement tpn::tire
+  DEPS tpn::graph tpn::fluid tpn::remesh tpn::acoustics tpn::contact tpn::structure tpn::pavement tpn::tire
        tpn::core Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

@@ -3,15 +3,22 @@
 // step. The tire's surface reaches the air as a fixed shape carrying the passing material's
 // velocity and acceleration (rolling_surface.hpp).
 //
-// Coupling:
+// Coupling (CouplingMode):
 //  - kOneWay: the structure drives the air and the air does not push back. The air's pressure
 //    on a tread of ~10 kg/m² is a few pascals against the inflation's 190 kPa.
-//  - Two-way (Eq 4.14–4.20, coupling.hpp) needs the air's traction as a load on the explicit
-//    shell, which is not wired in yet.
+//  - kTwoWay: Eq 4.14–4.20 by the partitioned iteration of coupling.hpp, per structure step.
+//    The interface unknown is the surface vertices' velocity (Eq 4.14 in rate form: the air
+//    keeps the loaded shape, rolling_surface.hpp); the traction is the air's σ·n shared out to
+//    the vertices and carried to the shell's nodes as a load (RollingSurface::NodeLoads). An
+//    iteration repeats the structure's step and the air's sub-steps from their marked states.
+//
+// Each structure step fires the step graph of graph/step_graph.hpp. One-way, the structure's
+// step n runs while the air catches up with step n − 1.
 //
 // Time: the air starts with the rolling stage, at rest (or with the wind). It takes sub-steps of
-// at most its own stable step to reach each structure step. It records from the end of the
-// settling to the end of the run, and adapts its grid only while settling (air_model.hpp).
+// at most its own stable step to reach each structure step (sub-cycling). It records from the
+// end of the settling to the end of the run, and adapts its grid only while settling
+// (air_model.hpp).
 #pragma once
 
 #include <functional>
@@ -20,13 +27,18 @@
 #include "contact/rolling.hpp"
 #include "core/case.hpp"
 #include "fsi/air_run.hpp"
+#include "fsi/coupling.hpp"
 
 namespace tpn::fsi {
 
-enum class CouplingMode { kOneWay };
+enum class CouplingMode { kOneWay, kTwoWay };
 
 struct CoupledRunOptions {
   CouplingMode mode = CouplingMode::kOneWay;
+  CouplingOptions coupling;  // two-way: criteria, iterations, acceleration
+  // Two-way: a step not converged within coupling.max_iterations stops the run
+  // (core::NumericalError) unless this is set; then it is counted and the run goes on.
+  bool continue_unconverged = false;
   // Overrides of the case's run.settle_revolutions / run.revolutions (negative: the case's).
   double settle_revolutions = -1.0;
   double revolutions = -1.0;
@@ -34,11 +46,18 @@ struct CoupledRunOptions {
   double progress_interval_s = 2.0;  // wall-clock seconds between progress lines
 };
 
+// The options of a case's [run] keys (coupling, fsi_max_iterations, fsi_tolerance,
+// on_fsi_failure).
+CoupledRunOptions CoupledRunOptionsFromCase(const core::Case& c);
+
 struct CoupledRunResult {
-  contact::RollingResult rolling;        // footprint, forces, hub, contact of the structure
-  AirRunResult air;                      // microphones, map, regrids, air statistics
+  contact::RollingResult rolling;  // footprint, forces, hub, contact of the structure
+  AirRunResult air;                // microphones, map, regrids, air statistics
+  CouplingMode mode = CouplingMode::kOneWay;
+  CouplingStatistics coupling;           // two-way: iterations per step, unconverged steps
   int circumferential_divisions = 0;     // of the tire mesh: the element-passing tone's N
   int air_steps_per_structure_step = 0;  // the most sub-steps taken
+  long graph_steps = 0;                  // firings of the step graph
   double total_s = 0;                    // wall clock
 };
 

@@ -1,9 +1,9 @@
 // `tpn run CASE`: the tire rolling on the pavement with the air around it (issue 6;
-// fsi/coupled_run.hpp), one-way coupled: inflation, static load, rolling to steady state, then
-// the recording. Writes under results/<case name>/ (or --out): summary.json, spectra.csv (with the
-// element-passing tones marked as artefacts, DESIGN.md §5 (e)), probes.csv, forces.csv (the
-// pavement on the tire, the hub), air_forces.csv, footprint.csv, spl_map.csv|svg and
-// fields/air.pvd.
+// fsi/coupled_run.hpp), coupled one-way or two-way (run.coupling): inflation, static load, rolling
+// to steady state, then the recording. Writes under results/<case name>/ (or --out): summary.json,
+// spectra.csv (with the element-passing tones marked as artefacts, DESIGN.md §5 (e)), probes.csv,
+// forces.csv (the pavement on the tire, the hub), air_forces.csv, footprint.csv, spl_map.csv|svg
+// and fields/air.pvd.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -29,6 +29,7 @@ struct RunArgs {
   std::string case_file;
   std::string out;
   std::string preset;
+  std::string coupling;
   double revolutions = -1;
   double settle_revolutions = -1;
   bool spl_map = false;
@@ -56,17 +57,23 @@ int RunRunCommand(const RunArgs& args) {
                       "> 0");
   if (args.snapshots < 0 || args.snapshots > 10000)
     throw OptionError("--snapshots", std::to_string(args.snapshots), "out of range", "0 to 10000");
-  fsi::CoupledRunOptions o;
+  if (!args.coupling.empty()) {
+    if (args.coupling != "one-way" && args.coupling != "two-way")
+      throw OptionError("--coupling", args.coupling, "not a coupling", "one-way or two-way");
+    c.run.coupling = args.coupling == "two-way" ? core::Coupling::kTwoWay : core::Coupling::kOneWay;
+  }
+  fsi::CoupledRunOptions o = fsi::CoupledRunOptionsFromCase(c);
+  const bool two_way = o.mode == fsi::CouplingMode::kTwoWay;
   o.revolutions = args.revolutions;
   o.settle_revolutions = args.settle_revolutions;
   o.snapshots = args.snapshots;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("results") / c.name
                                                      : std::filesystem::path(args.out);
   fmt::print(
-      "{}: tire rolling at {:.0f} km/h, {:.0f} N, μ = {:g}, with the air (one-way), band "
+      "{}: tire rolling at {:.0f} km/h, {:.0f} N, μ = {:g}, with the air ({}), band "
       "{:g}–{:g} Hz\n",
       args.case_file, c.operating.speed_m_s * 3.6, c.operating.load_N, c.operating.friction,
-      c.run.fmin_Hz, c.run.fmax_Hz);
+      two_way ? "two-way" : "one-way", c.run.fmin_Hz, c.run.fmax_Hz);
   std::fflush(stdout);
   const fsi::CoupledRunResult r = fsi::RunCoupled(c, o, [](const std::string& line) {
     fmt::print("  {}\n", line);
@@ -92,7 +99,7 @@ int RunRunCommand(const RunArgs& args) {
                  {"load_N", c.operating.load_N},
                  {"inflation_kPa", c.tire.inflation_Pa * 1e-3},
                  {"friction", c.operating.friction},
-                 {"coupling", "one-way"},
+                 {"coupling", two_way ? "two-way" : "one-way"},
                  {"fmin_Hz", c.run.fmin_Hz},
                  {"fmax_Hz", c.run.fmax_Hz},
                  {"circumferential_divisions", stations},
@@ -123,7 +130,15 @@ int RunRunCommand(const RunArgs& args) {
   j["regrids"] = RegridsJson(air);
   j["air"] = AirJson(air);
   j["structure"] = {{"time_step_s", r.rolling.time_step_s},
-                    {"air_steps_per_structure_step", r.air_steps_per_structure_step}};
+                    {"air_steps_per_structure_step", r.air_steps_per_structure_step},
+                    {"graph_steps", r.graph_steps}};
+  if (two_way)
+    j["coupling"] = {{"steps", r.coupling.steps},
+                     {"mean_iterations", r.coupling.MeanIterations()},
+                     {"most_iterations", r.coupling.most_iterations},
+                     {"not_converged", r.coupling.not_converged},
+                     {"max_iterations", o.coupling.max_iterations},
+                     {"tolerance", o.coupling.stress_tolerance}};
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   j["timings_s"] = {{"air", air.air_s},
@@ -147,8 +162,9 @@ int RunRunCommand(const RunArgs& args) {
 Runner AddRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run",
-      "The tire rolling on the pavement with the air around it, one-way coupled (the structure\n"
-      "drives the air): inflation, static load, rolling to steady state (run.settle_revolutions),\n"
+      "The tire rolling on the pavement with the air around it, coupled one-way (the structure\n"
+      "drives the air) or two-way (run.coupling, --coupling): inflation, static load, rolling to "
+      "steady state (run.settle_revolutions),\n"
       "then run.revolutions recorded at the microphones. Writes summary.json, spectra.csv (the\n"
       "element-passing tones marked), probes.csv, forces.csv, air_forces.csv, footprint.csv,\n"
       "spl_map.csv|svg (--spl-map) and fields/air.pvd (--snapshots).");
@@ -159,6 +175,9 @@ Runner AddRunCommand(CLI::App& app) {
                   "Revolutions before recording (default: the case's)");
   cmd->add_flag("--spl-map", a->spl_map, "Write the SPL map (as output.spl_map = true)");
   cmd->add_option("--snapshots", a->snapshots, "Air-field snapshots written while recording (0)");
+  cmd->add_option("--coupling", a->coupling,
+                  "one-way (the structure drives the air) or two-way (Eq 4.14–4.20); default: "
+                  "the case's run.coupling");
   cmd->add_option("--preset", a->preset,
                   "Mesh preset, overriding the case: quick, standard or fine");
   cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores)");

@@ -8,6 +8,7 @@
 
 #include "acoustics/probes.hpp"
 #include "core/case.hpp"
+#include "core/error.hpp"
 #include "fsi/coupled_run.hpp"
 
 namespace tpn::fsi {
@@ -47,6 +48,55 @@ TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
   EXPECT_TRUE(harmonic) << "loudest band " << loudest->band.nominal_Hz << " Hz, passing "
                         << passing_Hz << " Hz";
   for (const auto& a : analysis) EXPECT_TRUE(std::isfinite(a.overall_weighted_dB));
+}
+
+TEST(CoupledRun, TwoWayConvergesEachStepAndStaysCloseToOneWay) {
+  // The air's traction on the shell (a few pascals against 190 kPa inflation) must barely move
+  // the structure: the partitioned iteration (Eq 4.17–4.20 at 0.1 %) converges in every step in
+  // a few iterations, and the level at the CPX rear microphone is that of the one-way run within
+  // 1 dB (both runs regrid once, at 1/8 revolution, onto grids that may differ slightly).
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  CoupledRunOptions o = CoupledRunOptionsFromCase(c);
+  o.settle_revolutions = 0.05;
+  o.revolutions = 0.05;
+  o.progress_interval_s = 1e9;
+  o.mode = CouplingMode::kOneWay;
+  const CoupledRunResult one = RunCoupled(c, o);
+  o.mode = CouplingMode::kTwoWay;
+  const CoupledRunResult two = RunCoupled(c, o);
+  EXPECT_EQ(one.coupling.steps, 0);
+  EXPECT_EQ(two.coupling.steps, two.graph_steps);
+  EXPECT_EQ(two.coupling.not_converged, 0);
+  EXPECT_GE(two.coupling.MeanIterations(), 1.0);
+  EXPECT_LE(two.coupling.most_iterations, 6);
+  EXPECT_EQ(one.rolling.samples.size(), two.rolling.samples.size());
+  acoustics::AnalysisOptions ao;
+  ao.fmin_Hz = c.run.fmin_Hz;
+  ao.fmax_Hz = c.run.fmax_Hz;
+  const double l1 = acoustics::AnalyseProbes(*one.air.recorder, ao).front().overall_weighted_dB;
+  const double l2 = acoustics::AnalyseProbes(*two.air.recorder, ao).front().overall_weighted_dB;
+  EXPECT_NEAR(l2, l1, 1.0) << "one-way " << l1 << " dB(A), two-way " << l2 << " dB(A)";
+}
+
+TEST(CoupledRun, TwoWayStopsWhenAStepDoesNotConvergeUnlessAskedToGoOn) {
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  CoupledRunOptions o = CoupledRunOptionsFromCase(c);
+  o.mode = CouplingMode::kTwoWay;
+  o.settle_revolutions = 0.0;
+  o.revolutions = 0.01;
+  o.progress_interval_s = 1e9;
+  o.coupling.max_iterations = 1;  // the first iteration compares with the last step's traction
+  try {
+    (void)RunCoupled(c, o);
+    ADD_FAILURE() << "expected core::NumericalError";
+  } catch (const core::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("not converged"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("on_fsi_failure"), std::string::npos) << e.what();
+  }
+  o.continue_unconverged = true;
+  const CoupledRunResult r = RunCoupled(c, o);
+  EXPECT_EQ(r.coupling.not_converged, r.coupling.steps);
+  EXPECT_GT(r.coupling.steps, 0);
 }
 
 }  // namespace
