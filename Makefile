@@ -1,5 +1,6 @@
 # tpn: `make run` and `make test` set everything up on a fresh Debian 12 machine.
-#   make run            install missing packages, build (Release), run the default case
+#   make run            install missing packages, build (Release), run the default case: the
+#                       standard case (Table 4.1) on the quick preset, ≈ 1 minute on 2 cores
 #   make test           same set-up, then the whole test suite (ctest)
 #   make bench          same set-up, then the benchmarks in bench/
 #   make test-sanitize  the test suite built with -fsanitize=address,undefined (build-sanitize/)
@@ -7,7 +8,7 @@
 JOBS  ?= $(shell nproc)
 BUILD ?= build
 SANITIZE_BUILD ?= build-sanitize
-EXAMPLE_RECORD := data/records/cpx_like_70kmh.csv
+DEFAULT_CASE := data/cases/standard_70kmh.toml
 
 .PHONY: all deps configure build run test bench test-sanitize format clean
 
@@ -23,8 +24,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	@cd $(BUILD) && ./tools/tpn/tpn spectrum ../$(EXAMPLE_RECORD) --plot --out results/cpx_like_70kmh
-	@echo "outputs: $(abspath $(BUILD))/results/cpx_like_70kmh/ (spectra.csv, summary.json, spectrum.svg)"
+	@$(BUILD)/tools/tpn/tpn run $(DEFAULT_CASE) --preset quick --spl-map --out $(BUILD)/results/standard_70kmh
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600

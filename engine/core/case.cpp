@@ -53,6 +53,9 @@ std::vector<KeyBinding<OperatingPoint>> OperatingKeys() {
                        "Turning radius r′ of the pavement's rotation (Ch 6: 65/80/100/120)."),
                R"(turning = "left" or "right")",
                [](const O& o) { return o.turning != Turning::kStraight; }),
+      BooleanKey("in_air", &O::in_air,
+                 "Tire lifted off the road, rolling in air (§4.7.1, ventilation noise): no "
+                 "contact; `tpn run` turns the inflated tire in the air."),
   };
 }
 

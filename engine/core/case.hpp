@@ -34,6 +34,8 @@ struct OperatingPoint {
   double slip_angle_rad = 0.0;    // tire yaw α
   Turning turning = Turning::kStraight;
   double turning_radius_m = 100.0;  // r′ of the pavement's rotation about O′ (§6.2)
+  // Lifted off the road, rolling in air (§4.7.1, ventilation noise): no contact, no load.
+  bool in_air = false;
 
   // False with "section.key = value: problem; accepted: …" in *why if a value is out of range
   // or a rule between keys is broken (the same checks as reading a case file).

@@ -12,11 +12,13 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "air_outputs.hpp"
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "core/case.hpp"
+#include "fsi/air_run.hpp"
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "rolling_outputs.hpp"
@@ -46,11 +48,23 @@ std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, do
   return tones;
 }
 
+// The band the quick preset's 30 000 air cells carry at 10 cells per wavelength (≈ 1.1 kHz
+// around the standard tire): `--preset quick` on a case made for a finer grid lowers its fmax
+// to this, saying so, rather than refusing to run.
+constexpr double kQuickPresetFmax_Hz = 1000.0;
+
 int RunRunCommand(const RunArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto threads = ThreadLimit(args.threads);
   core::Case c = core::LoadCase(args.case_file);
   ApplyPresetOption(args.preset, c.mesh);
+  if (args.preset == "quick" && c.run.fmax_Hz > kQuickPresetFmax_Hz) {
+    fmt::print(
+        "note: --preset quick: the band is cut from {:g} to {:g} Hz (30 000 air cells carry 10 "
+        "cells per wavelength to ≈ 1.1 kHz; the standard preset carries the case's band)\n",
+        c.run.fmax_Hz, kQuickPresetFmax_Hz);
+    c.run.fmax_Hz = kQuickPresetFmax_Hz;
+  }
   if (args.spl_map) c.output.spl_map = true;
   if (args.revolutions == 0 || args.revolutions < -1)
     throw OptionError("--revolutions", fmt::format("{:g}", args.revolutions), "out of range",
@@ -62,34 +76,60 @@ int RunRunCommand(const RunArgs& args) {
       throw OptionError("--coupling", args.coupling, "not a coupling", "one-way or two-way");
     c.run.coupling = args.coupling == "two-way" ? core::Coupling::kTwoWay : core::Coupling::kOneWay;
   }
+  const bool in_air = c.operating.in_air;
   fsi::CoupledRunOptions o = fsi::CoupledRunOptionsFromCase(c);
-  const bool two_way = o.mode == fsi::CouplingMode::kTwoWay;
+  const bool two_way = !in_air && o.mode == fsi::CouplingMode::kTwoWay;
   o.revolutions = args.revolutions;
   o.settle_revolutions = args.settle_revolutions;
   o.snapshots = args.snapshots;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("results") / c.name
                                                      : std::filesystem::path(args.out);
-  fmt::print(
-      "{}: tire rolling at {:.0f} km/h, {:.0f} N, μ = {:g}, with the air ({}), band "
-      "{:g}–{:g} Hz\n",
-      args.case_file, c.operating.speed_m_s * 3.6, c.operating.load_N, c.operating.friction,
-      two_way ? "two-way" : "one-way", c.run.fmin_Hz, c.run.fmax_Hz);
-  std::fflush(stdout);
-  const fsi::CoupledRunResult r = fsi::RunCoupled(c, o, [](const std::string& line) {
+  const auto say = [](const std::string& line) {
     fmt::print("  {}\n", line);
     std::fflush(stdout);
-  });
-  const fsi::AirRunResult& air = r.air;
+  };
+  if (in_air)
+    fmt::print(
+        "{}: tire rolling in air at {:.0f} km/h, lifted off the road (§4.7.1): the inflated tire "
+        "turns in the air; band {:g}–{:g} Hz\n",
+        args.case_file, c.operating.speed_m_s * 3.6, c.run.fmin_Hz, c.run.fmax_Hz);
+  else
+    fmt::print(
+        "{}: tire rolling at {:.0f} km/h, {:.0f} N, μ = {:g}, with the air ({}), band "
+        "{:g}–{:g} Hz\n",
+        args.case_file, c.operating.speed_m_s * 3.6, c.operating.load_N, c.operating.friction,
+        two_way ? "two-way" : "one-way", c.run.fmin_Hz, c.run.fmax_Hz);
+  std::fflush(stdout);
+
+  // In air nothing touches the tire but the air's few pascals: its inflated shape turns rigidly
+  // (fsi/air_run.hpp), and there is no structure to step.
+  std::optional<fsi::CoupledRunResult> coupled;
+  fsi::AirRunResult in_air_result;
+  if (in_air) {
+    fsi::AirRunOptions ao;
+    ao.on_road = false;
+    ao.revolutions = o.revolutions;
+    ao.settle_revolutions = o.settle_revolutions;
+    ao.snapshots = o.snapshots;
+    in_air_result = fsi::RunAir(c, ao, say);
+  } else {
+    coupled = fsi::RunCoupled(c, o, say);
+  }
+  const fsi::AirRunResult& air = coupled ? coupled->air : in_air_result;
   const auto analyses = AnalyseAir(c, air);
-  const int stations = r.circumferential_divisions;
-  const auto tones = ElementPassingTones(stations, r.rolling.mean_omega_rad_s, c.run.fmax_Hz);
+  const int stations = coupled ? coupled->circumferential_divisions : 0;
+  const auto tones = coupled ? ElementPassingTones(stations, coupled->rolling.mean_omega_rad_s,
+                                                   c.run.fmax_Hz)
+                             : std::vector<MarkedTone>{};
 
   io::CreateOutputDirectory(out);
   WriteAirFiles(
       out, c, air, analyses, tones, "air_forces.csv",
       fmt::format("{}: SPL {:.0f} mm above the road", c.name, 1e3 * c.output.spl_map_height_m));
-  io::WriteFileAtomically(out / "forces.csv", RollingForcesCsv(r.rolling));
-  io::WriteFileAtomically(out / "footprint.csv", FootprintsCsv(r.rolling.footprint));
+  if (coupled) {
+    io::WriteFileAtomically(out / "forces.csv", RollingForcesCsv(coupled->rolling));
+    io::WriteFileAtomically(out / "footprint.csv", FootprintsCsv(coupled->rolling.footprint));
+  }
 
   nlohmann::ordered_json j;
   j["tpn_version"] = kVersion;
@@ -99,7 +139,9 @@ int RunRunCommand(const RunArgs& args) {
                  {"load_N", c.operating.load_N},
                  {"inflation_kPa", c.tire.inflation_Pa * 1e-3},
                  {"friction", c.operating.friction},
-                 {"coupling", two_way ? "two-way" : "one-way"},
+                 {"in_air", in_air},
+                 {"coupling", in_air ? "none (in air)" : two_way ? "two-way" : "one-way"},
+                 {"preset", args.preset.empty() ? "case" : args.preset},
                  {"fmin_Hz", c.run.fmin_Hz},
                  {"fmax_Hz", c.run.fmax_Hz},
                  {"circumferential_divisions", stations},
@@ -116,43 +158,51 @@ int RunRunCommand(const RunArgs& args) {
         {"spectrum_file", "spectra.csv"}};
   j["microphones"] = std::move(mics);
   j["element_passing_Hz"] = tones.empty() ? 0.0 : tones.front().frequency_Hz;
-  const auto& f = r.rolling.footprint.footprints.front();
-  j["footprint"] = {{"length_mm", 1e3 * f.patch.length_m},
-                    {"width_mm", 1e3 * f.patch.width_m},
-                    {"area_mm2", 1e6 * f.patch.area_m2},
-                    {"deflection_mm", 1e3 * f.deflection_m}};
-  j["forces"] = {{"mean_Fx_N", r.rolling.mean_force_N.x()},
-                 {"mean_Fy_N", r.rolling.mean_force_N.y()},
-                 {"mean_Fz_N", r.rolling.mean_force_N.z()},
-                 {"mean_Mz_Nm", r.rolling.mean_moment_z_Nm},
-                 {"mean_omega_rad_s", r.rolling.mean_omega_rad_s},
-                 {"Fz_fluctuation", r.rolling.fz_relative_fluctuation}};
+  if (coupled) {
+    const contact::RollingResult& rolling = coupled->rolling;
+    const auto& f = rolling.footprint.footprints.front();
+    j["footprint"] = {{"length_mm", 1e3 * f.patch.length_m},
+                      {"width_mm", 1e3 * f.patch.width_m},
+                      {"area_mm2", 1e6 * f.patch.area_m2},
+                      {"deflection_mm", 1e3 * f.deflection_m}};
+    j["forces"] = {{"mean_Fx_N", rolling.mean_force_N.x()},
+                   {"mean_Fy_N", rolling.mean_force_N.y()},
+                   {"mean_Fz_N", rolling.mean_force_N.z()},
+                   {"mean_Mz_Nm", rolling.mean_moment_z_Nm},
+                   {"mean_omega_rad_s", rolling.mean_omega_rad_s},
+                   {"Fz_fluctuation", rolling.fz_relative_fluctuation}};
+  }
   j["regrids"] = RegridsJson(air);
   j["air"] = AirJson(air);
-  j["structure"] = {{"time_step_s", r.rolling.time_step_s},
-                    {"air_steps_per_structure_step", r.air_steps_per_structure_step},
-                    {"graph_steps", r.graph_steps}};
-  if (two_way)
-    j["coupling"] = {{"steps", r.coupling.steps},
-                     {"mean_iterations", r.coupling.MeanIterations()},
-                     {"most_iterations", r.coupling.most_iterations},
-                     {"not_converged", r.coupling.not_converged},
-                     {"max_iterations", o.coupling.max_iterations},
-                     {"tolerance", o.coupling.stress_tolerance}};
+  if (coupled) {
+    j["structure"] = {{"time_step_s", coupled->rolling.time_step_s},
+                      {"air_steps_per_structure_step", coupled->air_steps_per_structure_step},
+                      {"graph_steps", coupled->graph_steps}};
+    if (two_way)
+      j["coupling"] = {{"steps", coupled->coupling.steps},
+                       {"mean_iterations", coupled->coupling.MeanIterations()},
+                       {"most_iterations", coupled->coupling.most_iterations},
+                       {"not_converged", coupled->coupling.not_converged},
+                       {"max_iterations", o.coupling.max_iterations},
+                       {"tolerance", o.coupling.stress_tolerance}};
+  }
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   j["timings_s"] = {{"air", air.air_s},
                     {"body_builds", air.body_build_s},
-                    {"coupled", r.total_s},
+                    {"coupled", coupled ? coupled->total_s : 0.0},
                     {"total", total_s}};
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
   PrintLevels(air, analyses);
+  if (!tones.empty())
+    fmt::print("\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in "
+               "spectra.csv)\n",
+               tones.front().frequency_Hz);
   fmt::print(
-      "\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in spectra.csv)\n"
       "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "
-      "forces.csv, air_forces.csv, footprint.csv{}{}\n",
-      tones.empty() ? 0.0 : tones.front().frequency_Hz, air.steps, air.cells, total_s, out.string(),
+      "{}air_forces.csv{}{}\n",
+      air.steps, air.cells, total_s, out.string(), coupled ? "forces.csv, footprint.csv, " : "",
       air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd");
   return 0;
 }
