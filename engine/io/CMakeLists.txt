@@ -1,4 +1,5 @@
-# tpn::io — pressure records (CSV, WAV), atomic output files, CSV tables, SVG band charts.
+# tpn::io — pressure records (CSV, WAV), atomic output files, CSV tables (written and read back),
+# SVG charts and maps, VTK files.
 tpn_add_module(NAME io
   SOURCES
     record.cpp
@@ -7,6 +8,7 @@ tpn_add_module(NAME io
     file_bytes.cpp
     atomic_file.cpp
     csv_writer.cpp
+    csv_table.cpp
     svg_plot.cpp
     svg_map.cpp
     vtk.cpp

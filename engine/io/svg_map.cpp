@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -23,9 +24,12 @@ namespace tpn::io {
 namespace {
 
 using svg_internal::kCharWidth;
+using svg_internal::NiceStep;
 using svg_internal::Out;
 using svg_internal::SplitLines;
 using svg_internal::SvgHeader;
+using svg_internal::TickLabel;
+using svg_internal::Ticks;
 
 // viridis, by Stéfan van der Walt and Nathaniel J. Smith (2015), released under CC0: the 256 RGB
 // entries of `_viridis_data` in matplotlib's lib/matplotlib/_cm_listed.py, each channel rounded to
@@ -142,33 +146,14 @@ void Validate(const ScalarMap& map) {
     Invalid(fmt::format("subdivisions = {} is outside 0…{} (0 = automatic)", map.subdivisions,
                         kMaxSubdivisions));
   }
-}
-
-// The smallest 1, 2 or 5 × 10ᵏ that is ≥ at_least (> 0).
-double NiceStep(double at_least) {
-  const double decade = std::pow(10.0, std::floor(std::log10(at_least)));
-  for (const double m : {1.0, 2.0, 5.0}) {
-    if (m * decade >= at_least * (1.0 - 1e-9)) return m * decade;
+  const auto name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  };
+  if (map.id_prefix.empty() || !std::isalpha(static_cast<unsigned char>(map.id_prefix.front())) ||
+      !std::all_of(map.id_prefix.begin(), map.id_prefix.end(), name_char)) {
+    Invalid(fmt::format("id_prefix = '{}' is not a letter followed by letters, digits, '-' or '_'",
+                        map.id_prefix));
   }
-  return 10.0 * decade;
-}
-
-// Multiples of step within [lo, hi] (a little slack for rounding), as k × step to avoid drift.
-// The ranges are kept ≥ 1e-9 of their magnitude, so that k stays well within double's integers.
-std::vector<double> Ticks(double lo, double hi, double step) {
-  std::vector<double> ticks;
-  const double slack = 1e-9 * (hi - lo);
-  const double first = std::ceil((lo - slack) / step);
-  for (int k = 0; k < 1000 && (first + k) * step <= hi + slack; ++k) {
-    ticks.push_back(first + k == 0.0 ? 0.0 : (first + k) * step);
-  }
-  return ticks;
-}
-
-std::string TickLabel(double value, double step) {
-  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  const double v = std::abs(value) < 1e-6 * step ? 0.0 : value;  // no "-0"
-  return fmt::format("{:.{}f}", v, decimals);
 }
 
 struct MapLayout {
@@ -459,7 +444,9 @@ void AppendFrameAndOutlines(const ScalarMap& map, const MapLayout& l, Out out) {
 // A <linearGradient> through every 8th table entry (and the last) fills the bar bottom to top.
 void AppendColourBar(const ScalarMap& map, const MapLayout& l, Out out) {
   fmt::format_to(out,
-                 "<defs><linearGradient id=\"tpn-viridis\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n");
+                 "<defs><linearGradient id=\"{}-viridis\" x1=\"0\" y1=\"1\" x2=\"0\" "
+                 "y2=\"0\">\n",
+                 map.id_prefix);
   for (int i = 0; i <= 256; i += 8) {
     const int index = std::min(i, 255);
     fmt::format_to(out, "<stop offset=\"{:.4f}\" stop-color=\"{}\"/>\n", index / 255.0, Hex(index));
@@ -472,8 +459,8 @@ void AppendColourBar(const ScalarMap& map, const MapLayout& l, Out out) {
   fmt::format_to(out,
                  "<g class=\"colorbar\" font-size=\"12\" fill=\"#444\">\n"
                  "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
-                 "fill=\"url(#tpn-viridis)\" stroke=\"#333\" stroke-width=\"1\"/>\n",
-                 x, l.top, kBarWidth, l.plot_height);
+                 "fill=\"url(#{}-viridis)\" stroke=\"#333\" stroke-width=\"1\"/>\n",
+                 x, l.top, kBarWidth, l.plot_height, map.id_prefix);
   const std::vector<double> ticks = Ticks(l.v_lo, l.v_hi, l.v_step);
   for (size_t k = 0; k < ticks.size(); ++k) {
     fmt::format_to(out,

@@ -50,6 +50,11 @@ struct ScalarMap {
   int subdivisions = 0;
 
   std::string footnote;  // small print under the map; '\n' starts a new line
+
+  // Prefix of the ids of the SVG's elements (the colour bar's gradient is "<id_prefix>-viridis").
+  // Ids are shared by a whole HTML page, so each map inlined in one page (the run report) needs
+  // its own prefix. A letter, then letters, digits, '-' or '_'.
+  std::string id_prefix = "tpn";
 };
 
 // The map as SVG text, 640 px wide.
@@ -78,7 +83,8 @@ struct ScalarMap {
 // value when: a vertex id is out of range; both or neither of point_values and cell_values are
 // given, or their size does not match the points or cells; a point or outline coordinate is not
 // finite; an outline has fewer than 2 points; value_min or value_max is infinite, or value_min >
-// value_max; subdivisions is outside 0…64.
+// value_max; subdivisions is outside 0…64; id_prefix is not a letter followed by letters, digits,
+// '-' or '_'.
 std::string ScalarMapSvg(const ScalarMap& map);
 
 }  // namespace tpn::io

@@ -11,7 +11,9 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <stdexcept>
 #include <string_view>
+#include <utility>
 
 namespace tpn::io {
 namespace {
@@ -21,9 +23,12 @@ constexpr std::array<std::string_view, 10> kPalette = {"#4e79a7", "#f28e2b", "#e
                                                        "#9c755f", "#bab0ac"};
 constexpr double kTickStep_dB = 10.0;
 using svg_internal::kCharWidth;
+using svg_internal::NiceStep;
 using svg_internal::Out;
 using svg_internal::SplitLines;
 using svg_internal::SvgHeader;
+using svg_internal::TickLabel;
+using svg_internal::Ticks;
 
 struct Layout {
   double width = 0, height = 0;
@@ -57,9 +62,12 @@ Layout MakeLayout(const BandChart& chart) {
   size_t label_chars = 0, legend_chars = 0;
   for (const std::string& s : chart.band_labels) label_chars = std::max(label_chars, s.size());
   for (const BarSeries& s : chart.series) legend_chars = std::max(legend_chars, s.name.size());
+  for (const BandMark& m : chart.marks) legend_chars = std::max(legend_chars, m.name.size());
   const size_t per_band = std::max<size_t>(chart.series.size(), 1);
   const double group = std::max(24.0, 8.0 + 10.0 * static_cast<double>(per_band));
-  const double legend_width = chart.series.empty() ? 0.0 : 40.0 + 12.0 * kCharWidth * legend_chars;
+  const double legend_width = chart.series.empty() && chart.marks.empty()
+                                  ? 0.0
+                                  : 40.0 + 12.0 * kCharWidth * static_cast<double>(legend_chars);
   const double label_drop = 16.0 + 11.0 * kCharWidth * label_chars * std::sqrt(0.5);
   const double footnote_height = 16.0 * SplitLines(chart.footnote).size();
 
@@ -96,6 +104,36 @@ void AppendAxes(const BandChart& chart, const Layout& l, Out out) {
     fmt::format_to(out, "<text transform=\"translate({:.1f},{:.1f}) rotate(-45)\">{}</text>\n",
                    l.left + (static_cast<double>(b) + 0.5) * group + 4.0, l.Bottom() + 12.0,
                    XmlEscape(chart.band_labels[b]));
+  }
+  fmt::format_to(out, "</g>\n");
+}
+
+// Each mark: one path of full-height columns behind the bars, and its tags above the plot.
+void AppendMarks(const BandChart& chart, const Layout& l, Out out) {
+  if (chart.marks.empty()) return;
+  const double group = l.GroupWidth();
+  fmt::format_to(out, "<g class=\"band-marks\">\n");
+  for (const BandMark& mark : chart.marks) {
+    std::string d;
+    std::string tags;
+    for (size_t k = 0; k < mark.bands.size(); ++k) {
+      const size_t b = mark.bands[k];
+      if (b >= l.bands) continue;
+      const double x = l.left + static_cast<double>(b) * group;
+      fmt::format_to(std::back_inserter(d), "M{:.1f},{:.1f}h{:.1f}V{:.1f}h{:.1f}Z", x, l.top, group,
+                     l.Bottom(), -group);
+      if (k < mark.tags.size() && !mark.tags[k].empty()) {
+        fmt::format_to(std::back_inserter(tags),
+                       "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
+                       x + 0.5 * group, l.top - 5.0, XmlEscape(mark.tags[k]));
+      }
+    }
+    if (d.empty()) continue;
+    fmt::format_to(out, "<path class=\"band-mark\" fill=\"{}\" d=\"{}\"><title>{}</title></path>\n",
+                   XmlEscape(mark.color), d, XmlEscape(mark.name));
+    if (!tags.empty())
+      fmt::format_to(out, "<g class=\"band-tags\" font-size=\"10\" fill=\"#8a5a00\">\n{}</g>\n",
+                     tags);
   }
   fmt::format_to(out, "</g>\n");
 }
@@ -144,6 +182,13 @@ void AppendLegendAndText(const BandChart& chart, const Layout& l, Out out) {
     fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{}</text>\n", x0 + 20.0,
                    y + 7.0, XmlEscape(series.name));
   }
+  for (size_t m = 0; m < chart.marks.size(); ++m) {
+    const double y = l.top + 8.0 + 22.0 * static_cast<double>(chart.series.size() + m);
+    fmt::format_to(out, "<path d=\"M{:.1f},{:.1f}h14v14h-14z\" fill=\"{}\" stroke=\"#c9a36b\"/>\n",
+                   x0, y, XmlEscape(chart.marks[m].color));
+    fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{}</text>\n", x0 + 20.0,
+                   y + 7.0, XmlEscape(chart.marks[m].name));
+  }
   fmt::format_to(out, "</g>\n");
   if (!chart.title.empty()) {
     fmt::format_to(out,
@@ -168,19 +213,21 @@ void AppendLegendAndText(const BandChart& chart, const Layout& l, Out out) {
 struct LineLayout {
   double width = 0, height = 0;
   double left = 0, top = 0, plot_width = 0, plot_height = 0;
-  double log_lo = 0, log_hi = 0;  // log10 of the x range
-  double lo_dB = 0, hi_dB = 0, step_dB = 10;
+  bool log_x = true;
+  double x_lo = 0, x_hi = 0;  // the x range, as log10 of it on a logarithmic axis
+  double y_lo = 0, y_hi = 0, y_step = 10;
 
   double Bottom() const { return top + plot_height; }
   double Right() const { return left + plot_width; }
   double X(double x) const {
-    return left + plot_width * (std::log10(x) - log_lo) / (log_hi - log_lo);
+    return left + plot_width * ((log_x ? std::log10(x) : x) - x_lo) / (x_hi - x_lo);
   }
-  double Y(double v) const { return top + plot_height * (hi_dB - v) / (hi_dB - lo_dB); }
+  double Y(double v) const { return top + plot_height * (y_hi - v) / (y_hi - y_lo); }
 };
 
-bool Drawable(const LineSeries& s, size_t k) {
-  return std::isfinite(s.x[k]) && s.x[k] > 0.0 && std::isfinite(s.y[k]);
+bool Drawable(const LineChart& chart, const LineSeries& s, size_t k) {
+  return std::isfinite(s.x[k]) && std::isfinite(s.y[k]) &&
+         (chart.x_scale == AxisScale::kLinear || s.x[k] > 0.0);
 }
 
 size_t PointCount(const LineSeries& s) {
@@ -189,10 +236,11 @@ size_t PointCount(const LineSeries& s) {
 
 LineLayout MakeLineLayout(const LineChart& chart) {
   LineLayout l;
+  l.log_x = chart.x_scale == AxisScale::kLogarithmic;
   double x_lo = INFINITY, x_hi = -INFINITY, lo = INFINITY, hi = -INFINITY;
   for (const LineSeries& s : chart.series) {
     for (size_t k = 0; k < PointCount(s); ++k) {
-      if (!Drawable(s, k)) continue;
+      if (!Drawable(chart, s, k)) continue;
       x_lo = std::min(x_lo, s.x[k]);
       x_hi = std::max(x_hi, s.x[k]);
       lo = std::min(lo, s.y[k]);
@@ -205,18 +253,18 @@ LineLayout MakeLineLayout(const LineChart& chart) {
     lo = 0.0;
     hi = 10.0;
   }
-  l.log_lo = std::log10(x_lo);
-  l.log_hi = std::log10(x_hi);
-  if (l.log_hi <= l.log_lo) {  // a single x: half a decade either side
-    l.log_lo -= 0.5;
-    l.log_hi += 0.5;
+  l.x_lo = l.log_x ? std::log10(x_lo) : x_lo;
+  l.x_hi = l.log_x ? std::log10(x_hi) : x_hi;
+  if (l.x_hi <= l.x_lo) {  // a single x: half a decade (or half a unit) either side
+    l.x_lo -= 0.5;
+    l.x_hi += 0.5;
   }
-  for (const double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
-    l.step_dB = step;
-    if (std::ceil(hi / step) - std::floor(lo / step) <= 10.0) break;
-  }
-  l.lo_dB = l.step_dB * std::floor(lo / l.step_dB);
-  l.hi_dB = std::max(l.step_dB * std::ceil(hi / l.step_dB), l.lo_dB + l.step_dB);
+  // The smallest 1-2-5 step from min_y_step up that needs at most 10 intervals.
+  l.y_step = NiceStep(chart.min_y_step);
+  while (std::ceil(hi / l.y_step) - std::floor(lo / l.y_step) > 10.0)
+    l.y_step = NiceStep(l.y_step * 1.5);
+  l.y_lo = l.y_step * std::floor(lo / l.y_step);
+  l.y_hi = std::max(l.y_step * std::ceil(hi / l.y_step), l.y_lo + l.y_step);
 
   size_t legend_chars = 0;
   for (const LineSeries& s : chart.series) legend_chars = std::max(legend_chars, s.name.size());
@@ -230,47 +278,57 @@ LineLayout MakeLineLayout(const LineChart& chart) {
   return l;
 }
 
-// The 1-2-5 ticks of the log axis within its range (a little slack for rounding at the ends).
-std::vector<double> LogTicks(const LineLayout& l) {
-  std::vector<double> ticks;
-  const double eps = 1e-9 * (l.log_hi - l.log_lo);
-  for (int e = static_cast<int>(std::floor(l.log_lo)); e <= static_cast<int>(std::ceil(l.log_hi));
+// The x ticks with their labels: 1-2-5 × 10ᵏ within the range of a log axis (a little slack for
+// rounding at the ends), multiples of a 1-2-5 step on a linear one.
+std::vector<std::pair<double, std::string>> XTicks(const LineLayout& l) {
+  std::vector<std::pair<double, std::string>> ticks;
+  if (!l.log_x) {
+    const double step = NiceStep((l.x_hi - l.x_lo) / 10.0);
+    for (const double t : Ticks(l.x_lo, l.x_hi, step)) ticks.emplace_back(t, TickLabel(t, step));
+    return ticks;
+  }
+  const double eps = 1e-9 * (l.x_hi - l.x_lo);
+  for (int e = static_cast<int>(std::floor(l.x_lo)); e <= static_cast<int>(std::ceil(l.x_hi));
        ++e) {
     for (const double m : {1.0, 2.0, 5.0}) {
       const double lg = std::log10(m) + e;
-      if (lg >= l.log_lo - eps && lg <= l.log_hi + eps) ticks.push_back(m * std::pow(10.0, e));
+      if (lg >= l.x_lo - eps && lg <= l.x_hi + eps) {
+        const double t = m * std::pow(10.0, e);
+        ticks.emplace_back(t, fmt::format("{:g}", t));
+      }
     }
   }
   return ticks;
 }
 
 void AppendLineAxes(const LineChart& chart, const LineLayout& l, Out out) {
-  const std::vector<double> ticks = LogTicks(l);
+  const std::vector<std::pair<double, std::string>> ticks = XTicks(l);
+  const std::vector<double> y_ticks = Ticks(l.y_lo, l.y_hi, l.y_step);
   fmt::format_to(out, "<g class=\"grid\" stroke-width=\"1\">\n");
-  for (const double t : ticks) {
-    const bool decade = std::abs(std::log10(t) - std::round(std::log10(t))) < 1e-9;
+  for (const auto& [t, label] : ticks) {
+    const bool decade = l.log_x && std::abs(std::log10(t) - std::round(std::log10(t))) < 1e-9;
     fmt::format_to(out,
                    "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
                    "stroke=\"{3}\"/>\n",
                    l.X(t), l.top, l.Bottom(), decade ? "#c8c8c8" : "#ececec");
   }
-  for (double v = l.lo_dB + l.step_dB; v <= l.hi_dB + 1e-9; v += l.step_dB) {
+  for (size_t k = 1; k < y_ticks.size(); ++k) {
     fmt::format_to(out,
                    "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" "
                    "stroke=\"#e3e3e3\"/>\n",
-                   l.left, l.Y(v), l.Right(), l.Y(v));
+                   l.left, l.Y(y_ticks[k]), l.Right(), l.Y(y_ticks[k]));
   }
   fmt::format_to(
       out, "</g>\n<g class=\"y-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"end\">\n");
-  for (double v = l.lo_dB; v <= l.hi_dB + 1e-9; v += l.step_dB) {
-    fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{:.0f}</text>\n",
-                   l.left - 8.0, l.Y(v), v);
+  for (const double v : y_ticks) {
+    fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{}</text>\n", l.left - 8.0,
+                   l.Y(v), TickLabel(v, l.y_step));
   }
   fmt::format_to(
       out, "</g>\n<g class=\"x-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"middle\">\n");
-  for (const double t : ticks) {
+  for (const auto& [t, label] : ticks) {
     fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", l.X(t), l.Bottom() + 18.0,
-                   fmt::format("{:g}", t));
+                   label);
   }
   fmt::format_to(out, "</g>\n");
   fmt::format_to(out,
@@ -296,7 +354,7 @@ void AppendLines(const LineChart& chart, const LineLayout& l, Out out) {
     std::string d;
     bool pen_down = false;
     for (size_t k = 0; k < PointCount(series); ++k) {
-      if (!Drawable(series, k)) {
+      if (!Drawable(chart, series, k)) {
         pen_down = false;
         continue;
       }
@@ -354,6 +412,7 @@ std::string BandChartSvg(const BandChart& chart) {
                  "<rect class=\"background\" x=\"0\" y=\"0\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
                  "fill=\"#ffffff\"/>\n",
                  l.width, l.height, XmlEscape(chart.title));
+  AppendMarks(chart, l, out);  // first, so that the gridlines stay visible over the shading
   AppendAxes(chart, l, out);
   AppendBars(chart, l, out);
   AppendLegendAndText(chart, l, out);
@@ -362,6 +421,10 @@ std::string BandChartSvg(const BandChart& chart) {
 }
 
 std::string LineChartSvg(const LineChart& chart) {
+  if (!(std::isfinite(chart.min_y_step) && chart.min_y_step > 0.0)) {
+    throw std::invalid_argument(
+        fmt::format("LineChartSvg: min_y_step = {} must be positive and finite", chart.min_y_step));
+  }
   const LineLayout l = MakeLineLayout(chart);
   std::string svg = SvgHeader(l.width, l.height, chart.title);
   const Out out(svg);

@@ -5,6 +5,7 @@ tpn_add_gtest(NAME unit_io
     wav_record_test.cpp
     atomic_file_test.cpp
     csv_writer_test.cpp
+    csv_table_test.cpp
     svg_plot_test.cpp
     svg_map_test.cpp
     vtk_test.cpp

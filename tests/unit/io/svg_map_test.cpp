@@ -1,7 +1,8 @@
 // ScalarMapSvg: a well-formed standalone SVG with the title, axis labels and colour bar; one
 // polygon per cell (cell values) or n² per cell (point values), coloured by the interpolated
 // value; viridis' end colours at the range ends; hide_below_min; equal aspect ratio; nice ticks;
-// byte-identical output; bounded size; std::invalid_argument for each kind of bad input.
+// byte-identical output; bounded size; std::invalid_argument for each kind of bad input; ids
+// prefixed for pages that inline several maps.
 // The XML reader at the top also serves the queries (elements by parent class, attributes); it is
 // local because svg_plot_test.cpp keeps its tag-balance check in an anonymous namespace — the two
 // could move into io_test_support.hpp together.
@@ -553,6 +554,19 @@ TEST(ScalarMapSvg, InvalidInputThrowsInvalidArgumentNamingTheField) {
       "value_min = 3 is greater than value_max = 2");
   ExpectInvalid([](ScalarMap& m) { m.value_max = INFINITY; }, "must be finite or NaN");
   ExpectInvalid([](ScalarMap& m) { m.subdivisions = -1; }, "subdivisions = -1 is outside");
+  ExpectInvalid([](ScalarMap& m) { m.id_prefix = "1map"; }, "id_prefix = '1map' is not a letter");
+  ExpectInvalid([](ScalarMap& m) { m.id_prefix = "a b"; }, "id_prefix = 'a b'");
+  ExpectInvalid([](ScalarMap& m) { m.id_prefix.clear(); }, "id_prefix = ''");
+}
+
+// Two maps inlined in one HTML page (the run report) must not share an element id.
+TEST(ScalarMapSvg, IdPrefixNamesTheColourBarGradient) {
+  ScalarMap map = Footprint(10, 6);
+  map.id_prefix = "spl-2";
+  const std::string svg = ScalarMapSvg(map);
+  EXPECT_EQ(Find(svg, "rect", "colorbar").front().Attr("fill"), "url(#spl-2-viridis)");
+  EXPECT_NE(svg.find("<linearGradient id=\"spl-2-viridis\""), std::string::npos);
+  EXPECT_EQ(svg.find("tpn-viridis"), std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // BandChartSvg: well-formed standalone SVG, one bar per finite value, escaped text, 10 dB ticks
-// chosen from the data, byte-identical output for equal charts. LineChartSvg: the same for a
-// line plot on a log-frequency axis with 1-2-5 ticks.
+// chosen from the data, byte-identical output for equal charts, marked bands shaded and listed in
+// the legend. LineChartSvg: the same for a line plot on a log-frequency axis with 1-2-5 ticks, and
+// on a linear axis with fractional ticks when min_y_step allows them.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -122,6 +124,26 @@ TEST(BandChartSvg, IsDeterministic) {
   EXPECT_EQ(BandChartSvg(ExampleChart()), BandChartSvg(ExampleChart()));
 }
 
+TEST(BandChartSvg, MarkedBandsAreShadedTaggedAndInTheLegend) {
+  BandChart chart = ExampleChart();
+  chart.marks.push_back({"element-passing tone (artefact)", {1, 4, 99}, {"×1", "×2", "×9"}});
+  const std::string svg = BandChartSvg(chart);
+  EXPECT_EQ(XmlProblem(svg), "");
+  EXPECT_EQ(Count(svg, "<rect"), 1u + 19u) << "marks are paths, not bars";
+  const size_t mark = svg.find("<path class=\"band-mark\"");
+  ASSERT_NE(mark, std::string::npos);
+  const std::string d = svg.substr(mark, svg.find("</path>", mark) - mark);
+  EXPECT_EQ(Count(d, "M"), 2u) << "one column per band in range; index 99 is ignored: " << d;
+  EXPECT_NE(d.find("fill=\"#fbd5a5\""), std::string::npos);
+  EXPECT_NE(d.find("<title>element-passing tone (artefact)</title>"), std::string::npos);
+  EXPECT_LT(mark, svg.find("class=\"grid\"")) << "shading under the gridlines and bars";
+  EXPECT_NE(svg.find(">×1</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">×2</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">×9</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">element-passing tone (artefact)</text>"), std::string::npos);
+  EXPECT_EQ(BandChartSvg(ExampleChart()).find("band-mark"), std::string::npos);
+}
+
 TEST(BandChartSvg, EmptyChartIsStillValid) {
   const std::string svg = BandChartSvg(BandChart{});
   EXPECT_EQ(XmlProblem(svg), "");
@@ -183,6 +205,48 @@ TEST(LineChartSvg, HasOneTwoFiveTicksOnTheLogAxisAndDecibelTicks) {
   const std::string s2 = LineChartSvg(one);
   EXPECT_NE(s2.find(">10</text>"), std::string::npos);
   EXPECT_NE(s2.find(">1000</text>"), std::string::npos);
+}
+
+TEST(LineChartSvg, LinearAxisHasOneTwoFiveTicksOverTheDataRange) {
+  LineChart chart;
+  chart.x_scale = AxisScale::kLinear;
+  chart.x_label = "time t (ms)";
+  chart.series = {{"Fz", {10.8, 13.0, 21.5}, {2900.0, 3300.0, 3050.0}, ""}};
+  const std::string svg = LineChartSvg(chart);
+  EXPECT_EQ(XmlProblem(svg), "");
+  // 10.8 … 21.5 ms over at most 10 intervals: a step of 2, ticks 12 … 20 inside the range.
+  for (const char* tick : {">12</text>", ">14</text>", ">20</text>"}) {
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  }
+  EXPECT_EQ(svg.find(">10</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">22</text>"), std::string::npos);
+  // 2900 … 3300 N: a step of 50, from 2900 to 3300.
+  for (const char* tick : {">2900</text>", ">2950</text>", ">3300</text>"}) {
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  }
+  // A negative x is drawable on a linear axis (it is a gap on a log axis).
+  chart.series = {{"a", {-1.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, ""}};
+  const std::string centred = LineChartSvg(chart);
+  EXPECT_NE(centred.find(">-1.0</text>"), std::string::npos);
+  const size_t path = centred.find("<path class=\"series\"");
+  EXPECT_EQ(Count(centred.substr(path, centred.find("</path>", path) - path), "L"), 2u);
+}
+
+TEST(LineChartSvg, MinYStepAllowsFractionalTicksWithTheirDecimals) {
+  LineChart chart;
+  chart.x_scale = AxisScale::kLinear;
+  chart.series = {{"Fy", {0.0, 1.0, 2.0}, {-0.3, 0.2, 0.1}, ""}};
+  EXPECT_NE(LineChartSvg(chart).find(">-1</text>"), std::string::npos) << "default: 1 unit";
+  chart.min_y_step = 0.01;
+  const std::string svg = LineChartSvg(chart);
+  for (const char* tick : {">-0.30</text>", ">-0.25</text>", ">0.00</text>", ">0.20</text>"}) {
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  }
+  EXPECT_EQ(svg.find(">-0.00</text>"), std::string::npos);
+  chart.min_y_step = 0.0;
+  EXPECT_THROW(LineChartSvg(chart), std::invalid_argument);
+  chart.min_y_step = NAN;
+  EXPECT_THROW(LineChartSvg(chart), std::invalid_argument);
 }
 
 TEST(LineChartSvg, ShowsAndEscapesTitleLabelsLegendAndFootnote) {
