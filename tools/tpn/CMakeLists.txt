@@ -1,7 +1,7 @@
 # The `tpn` command line (CLI11): one file per command.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tpn_version.hpp @ONLY)
 add_executable(tpn main.cpp cli_options.cpp check_command.cpp spectrum_command.cpp mesh_command.cpp modes_command.cpp frf_command.cpp footprint_command.cpp roll_command.cpp air_command.cpp air_outputs.cpp rolling_outputs.cpp run_command.cpp verify_command.cpp
-                   vtk_convert.cpp)
+                   vtk_convert.cpp report.cpp report_inputs.cpp report_figures.cpp report_command.cpp)
 target_include_directories(tpn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tpn PRIVATE tpn::core tpn::tire tpn::structure tpn::contact tpn::pavement tpn::acoustics tpn::io tpn::fluid tpn::fsi CLI11::CLI11 fmt::fmt TBB::tbb
                                   nlohmann_json::nlohmann_json tpn_build_flags)

@@ -18,6 +18,7 @@ Runner AddFootprintCommand(CLI::App& app);
 Runner AddRollCommand(CLI::App& app);
 Runner AddAirCommand(CLI::App& app);
 Runner AddRunCommand(CLI::App& app);
+Runner AddReportCommand(CLI::App& app);
 Runner AddVerifyCommand(CLI::App& app);
 
 }  // namespace tpn::cli

@@ -19,6 +19,7 @@
 #include "core/case.hpp"
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
+#include "report.hpp"
 #include "rolling_outputs.hpp"
 #include "tpn_version.hpp"
 
@@ -132,13 +133,16 @@ int RunRunCommand(const RunArgs& args) {
                     {"total", total_s}};
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
+  WriteRunReport(out);
+
   PrintLevels(air, analyses);
   fmt::print(
       "\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in spectra.csv)\n"
       "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "
-      "forces.csv, air_forces.csv, footprint.csv{}{}\n",
+      "forces.csv, air_forces.csv, footprint.csv{}{}, report.html\nreport: {}\n",
       tones.empty() ? 0.0 : tones.front().frequency_Hz, air.steps, air.cells, total_s, out.string(),
-      air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd");
+      air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd",
+      (std::filesystem::absolute(out) / "report.html").lexically_normal().string());
   return 0;
 }
 

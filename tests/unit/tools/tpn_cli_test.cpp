@@ -96,6 +96,11 @@ TEST(TpnCli, HelpListsTheCommands) {
   EXPECT_EQ(sub.status, 0);
   EXPECT_NE(sub.out.find("--weighting"), std::string::npos) << sub.out;
   EXPECT_NE(sub.out.find("--welch-segment"), std::string::npos) << sub.out;
+  EXPECT_NE(run.out.find("report"), std::string::npos) << run.out;
+  const CommandResult report = Tpn("report --help");
+  EXPECT_EQ(report.status, 0);
+  for (const char* piece : {"DIR", "report.html", "--spl-map", "file://"})
+    EXPECT_NE(report.out.find(piece), std::string::npos) << piece << "\n" << report.out;
 }
 
 TEST(TpnCli, VersionPrintsTheProjectVersion) {
@@ -292,8 +297,10 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   const CommandResult one = Tpn(args + "one --threads 1", s.dir());
   ASSERT_EQ(one.status, 0) << one.err;
   for (const char* f : {"summary.json", "spectra.csv", "probes.csv", "forces.csv", "air_forces.csv",
-                        "footprint.csv"})
+                        "footprint.csv", "report.html"})
     EXPECT_TRUE(fs::exists(s.dir() / "one" / f)) << f;
+  EXPECT_NE(one.out.find("report: " + (s.dir() / "one/report.html").string()), std::string::npos)
+      << one.out;
   std::ifstream summary_in(s.dir() / "one/summary.json");
   const auto summary = nlohmann::json::parse(summary_in);
   EXPECT_TRUE(std::isfinite(summary["microphones"]["cpx_rear"]["overall_dBA"].get<double>()));
@@ -329,6 +336,60 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
     ++rows;
   }
   EXPECT_GT(rows, 20);
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The page itself is checked in a real browser (tests/browser); here: the command, its messages,
+// and that a bad folder leaves the previous report untouched.
+TEST(TpnCli, ReportRemakesThePageAndNamesAMissingOrMalformedFile) {
+  Scratch s("report");
+  const CommandResult run = Tpn("run '" + Source("data/cases/quick_70kmh.toml") +
+                                    "' --revolutions 0.05 --settle-revolutions 0.05 --out r",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const fs::path page = s.dir() / "r/report.html";
+  const std::string from_run = ReadFile(page);
+  fs::remove(page);
+  const CommandResult report = Tpn("report r", s.dir());
+  ASSERT_EQ(report.status, 0) << report.err;
+  EXPECT_EQ(report.out, page.string() + "\n");
+  const std::string html = ReadFile(page);
+  EXPECT_EQ(html, from_run) << "the page depends only on the folder's files";
+  for (const char* piece :
+       {"<figure id=\"spectra\">", "<figure id=\"footprint\">", "<figure id=\"forces\">",
+        "id=\"spl-map-missing\"", "tpn run CASE --spl-map", "element-passing tone", "<figcaption>"})
+    EXPECT_NE(html.find(piece), std::string::npos) << piece;
+  EXPECT_EQ(html.find("<figure id=\"spl-map\">"), std::string::npos);
+  for (const char* external : {"<script", " src=", "href=\"http", "url(http", "@import"})
+    EXPECT_EQ(html.find(external), std::string::npos) << external << ": the page is self-contained";
+
+  fs::rename(s.dir() / "r/forces.csv", s.dir() / "forces.csv");
+  const CommandResult missing = Tpn("report r", s.dir());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("r/forces.csv: cannot read"), std::string::npos) << missing.err;
+  fs::rename(s.dir() / "forces.csv", s.dir() / "r/forces.csv");
+  {  // the first band's level_dBA (5th field of line 2) made unreadable
+    std::string spectra = ReadFile(s.dir() / "r/spectra.csv");
+    std::size_t at = spectra.find('\n');
+    for (int comma = 0; comma < 4; ++comma) at = spectra.find(',', at + 1);
+    spectra.replace(at + 1, spectra.find(',', at + 1) - at - 1, "loud");
+    std::ofstream(s.dir() / "r/spectra.csv", std::ios::binary) << spectra;
+  }
+  const CommandResult malformed = Tpn("report r", s.dir());
+  EXPECT_EQ(malformed.status, 2);
+  EXPECT_NE(malformed.err.find("spectra.csv:2:"), std::string::npos) << malformed.err;
+  EXPECT_NE(malformed.err.find("'level_dBA' = 'loud': not a number"), std::string::npos)
+      << malformed.err;
+  EXPECT_EQ(ReadFile(page), html) << "a failed report leaves the previous one as it was";
+  const CommandResult absent = Tpn("report nowhere", s.dir());
+  EXPECT_EQ(absent.status, 2);
+  EXPECT_NE(absent.err.find("nowhere/summary.json: missing"), std::string::npos) << absent.err;
 }
 
 TEST(TpnCli, RunRejectsABadThreadCountAndWritesNothing) {
