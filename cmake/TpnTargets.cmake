@@ -24,14 +24,17 @@ function(tpn_add_module)
   target_link_libraries(tpn_${ARG_NAME} PUBLIC ${ARG_DEPS} PRIVATE tpn_build_flags ${ARG_PRIVATE_DEPS})
 endfunction()
 
-# tpn_add_gtest(NAME <name> SOURCES <files...> DEPS <targets...> [LABELS <labels...>])
-# One GoogleTest executable registered with ctest test by test (gtest_discover_tests).
+# tpn_add_gtest(NAME <name> SOURCES <files...> DEPS <targets...> [LABELS <labels...>]
+#               [PREFIX <prefix>])
+# One GoogleTest executable registered with ctest test by test (gtest_discover_tests); PREFIX goes
+# before each ctest name (e.g. "browser." so that `ctest -R browser` selects them).
 function(tpn_add_gtest)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main tpn_build_flags)
   target_compile_definitions(${ARG_NAME} PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  TPN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   include(GoogleTest)
-  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}"
+                       PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

@@ -9,6 +9,8 @@ packages=(
   libfmt-dev libspdlog-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libsndfile1-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libspectra-dev libpagmo-dev libopenmpi-dev openmpi-bin
+  # tests/browser renders report.html in headless Chromium and decodes its PNG screenshots
+  chromium zlib1g-dev
 )
 
 missing=()
