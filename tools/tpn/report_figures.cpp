@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -63,7 +64,7 @@ double SumOfBands_dBA(const Spectra& s, std::size_t mic, bool without_marked) {
   for (std::size_t b = 0; b < s.band_labels.size(); ++b) {
     if (!(without_marked && !s.artefacts[b].empty())) levels.push_back(s.level_dBA[mic][b]);
   }
-  return levels.empty() ? -INFINITY : acoustics::SumLevelsDb(levels);
+  return levels.empty() ? -std::numeric_limits<double>::infinity() : acoustics::SumLevelsDb(levels);
 }
 
 std::string SpectraSvg(const RunOutputs& r) {
@@ -111,7 +112,8 @@ std::string SplMapSvg(const RunOutputs& r) {
           {g.x_mm[static_cast<std::size_t>(i)], g.y_mm[static_cast<std::size_t>(j)]});
       if (j + 1 < ny && i + 1 < nx)
         m.quads.push_back({j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i});
-      if (std::isnan(g.spl_dB[static_cast<std::size_t>(j * nx + i)])) {
+      if (std::isnan(g.spl_dB[static_cast<std::size_t>(j) * g.x_mm.size() +
+                              static_cast<std::size_t>(i)])) {
         i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
       }
     }
