@@ -21,6 +21,7 @@
 #include "fsi/air_run.hpp"
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
+#include "report.hpp"
 #include "rolling_outputs.hpp"
 #include "tpn_version.hpp"
 
@@ -194,6 +195,8 @@ int RunRunCommand(const RunArgs& args) {
                     {"total", total_s}};
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
+  WriteRunReport(out);
+
   PrintLevels(air, analyses);
   if (!tones.empty())
     fmt::print("\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in "
@@ -201,9 +204,10 @@ int RunRunCommand(const RunArgs& args) {
                tones.front().frequency_Hz);
   fmt::print(
       "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "
-      "{}air_forces.csv{}{}\n",
+      "{}air_forces.csv{}{}, report.html\nreport: {}\n",
       air.steps, air.cells, total_s, out.string(), coupled ? "forces.csv, footprint.csv, " : "",
-      air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd");
+      air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd",
+      (std::filesystem::absolute(out) / "report.html").lexically_normal().string());
   return 0;
 }
 
@@ -217,7 +221,9 @@ Runner AddRunCommand(CLI::App& app) {
       "steady state (run.settle_revolutions),\n"
       "then run.revolutions recorded at the microphones. Writes summary.json, spectra.csv (the\n"
       "element-passing tones marked), probes.csv, forces.csv, air_forces.csv, footprint.csv,\n"
-      "spl_map.csv|svg (--spl-map) and fields/air.pvd (--snapshots).");
+      "spl_map.csv|svg (--spl-map), fields/air.pvd (--snapshots) and report.html (one page\n"
+      "with every plot; `tpn report DIR` remakes it). A case with operating.in_air = true turns\n"
+      "the inflated tire in the air, lifted off the road (§4.7.1: ventilation noise).");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("CASE", a->case_file, "Case file (TOML)")->required();
   cmd->add_option("--revolutions", a->revolutions, "Revolutions recorded (default: the case's)");
