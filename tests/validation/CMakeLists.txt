@@ -25,3 +25,11 @@ tpn_add_gtest(NAME validation_rolling
     rolling_test.cpp
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
   LABELS validation)
+
+# The coupled noise run vs the thesis's noise findings (contact vs in air, speed, friction), on
+# the quick preset (≈ 3 min: four rolling runs, three in air).
+tpn_add_gtest(NAME validation_noise
+  SOURCES
+    noise_test.cpp
+  DEPS tpn::fsi tpn::acoustics tpn::core fmt::fmt
+  LABELS validation)
