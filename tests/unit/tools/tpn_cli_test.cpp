@@ -401,6 +401,56 @@ TEST(TpnCli, RunRejectsABadThreadCountAndWritesNothing) {
   EXPECT_FALSE(fs::exists(s.dir() / "out"));
 }
 
+TEST(TpnCli, RunRejectsAnUnknownCouplingAndWritesNothing) {
+  Scratch s("run_bad_coupling");
+  const CommandResult run = Tpn("run '" + Source("data/cases/quick_70kmh.toml") +
+                                    "' --coupling both --out out",
+                                s.dir());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--coupling"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("one-way or two-way"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+}
+
+TEST(TpnCli, RunOfTheStandardCaseOnTheQuickPresetCutsTheBandAndSaysSo) {
+  // make run's command, shortened: the standard case's 2500 Hz band needs 219 067 air cells;
+  // --preset quick has 30 000 and cuts the band to 1000 Hz, printing a note.
+  Scratch s("run_standard_quick");
+  const CommandResult run = Tpn("run '" + Source("data/cases/standard_70kmh.toml") +
+                                    "' --preset quick --revolutions 0.05 --settle-revolutions "
+                                    "0.05 --out out",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("band is cut from 2500 to 1000 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("report: "), std::string::npos) << run.out;
+  std::ifstream in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["inputs"]["fmax_Hz"].get<double>(), 1000.0);
+  EXPECT_EQ(summary["inputs"]["preset"], "quick");
+  EXPECT_TRUE(std::isfinite(summary["microphones"]["cpx_rear"]["overall_dBA"].get<double>()));
+}
+
+TEST(TpnCli, RunInAirTurnsTheTireWithoutContactAndReportsIt) {
+  Scratch s("run_in_air");
+  const CommandResult run = Tpn("run '" + Source("data/cases/in_air_70kmh.toml") +
+                                    "' --preset quick --revolutions 0.05 --settle-revolutions "
+                                    "0.05 --out out",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("rolling in air"), std::string::npos) << run.out;
+  std::ifstream in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_TRUE(summary["inputs"]["in_air"].get<bool>());
+  EXPECT_FALSE(summary.contains("footprint"));
+  EXPECT_FALSE(fs::exists(s.dir() / "out/forces.csv"));
+  EXPECT_FALSE(fs::exists(s.dir() / "out/footprint.csv"));
+  for (const char* mic : {"cpx_rear", "cpx_front"})
+    EXPECT_TRUE(std::isfinite(summary["microphones"][mic]["overall_dBA"].get<double>())) << mic;
+  const std::string page = ReadFile(s.dir() / "out/report.html");
+  EXPECT_NE(page.find("id=\"in-air\""), std::string::npos);
+  EXPECT_NE(page.find("id=\"spectra\""), std::string::npos);
+}
+
 TEST(TpnCli, RollWritesForcesTreadMotionSummaryAndTheFieldSeries) {
   Scratch s("roll_quick");
   const CommandResult run = Tpn("roll '" + Source("data/cases/quick_70kmh.toml") +
