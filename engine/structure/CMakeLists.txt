@@ -1,8 +1,10 @@
 # tpn::structure — the linear 4-node shell (MITC4 bending/shear, QM6 membrane, Hughes–Brezzi
 # drilling; shell_element.hpp), sections, parallel assembly, the linear static solver, the
-# shift-invert Lanczos modal solver (Spectra over Eigen's SimplicialLDLT) and damping.
+# shift-invert Lanczos modal solver (Spectra over Eigen's SimplicialLDLT) and damping; the
+# verification problems (verification.hpp) that tests and `tpn verify structure` share.
 tpn_add_module(NAME structure
   SOURCES
+    benchmark_mesh.cpp
     corotational.cpp
     explicit_dynamics.cpp
     damping.cpp
@@ -18,5 +20,7 @@ tpn_add_module(NAME structure
     geometric_stiffness.cpp
     stress_resultants.cpp
     tire_structure.cpp
+    verification.cpp
+    verification_modal.cpp
   DEPS tpn::core tpn::tire Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt Spectra::Spectra)

@@ -1,17 +1,16 @@
-// Helpers of the shell verification tests: structured meshes of mapped surfaces, constraints on
-// node sets, and the convergence table every test prints and checks.
+// Helpers of the shell verification tests: the convergence table every test prints and checks,
+// and the engine's structured meshes of mapped surfaces under their short test names.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "structure/benchmark_mesh.hpp"
 #include "structure/linear_static.hpp"
 #include "structure/shell_model.hpp"
 
@@ -19,60 +18,13 @@ namespace tpn::structure::shell_test {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-// (n1 + 1) × (n2 + 1) nodes at surface(s, t), s = i/n1, t = j/n2; node (i, j) = j·(n1 + 1) + i.
-struct GridMesh {
-  ShellModel model;
-  int n1 = 0, n2 = 0;
-  [[nodiscard]] int Node(int i, int j) const { return j * (n1 + 1) + i; }
-};
-
-inline GridMesh MapGrid(int n1, int n2,
-                        const std::function<Eigen::Vector3d(double, double)>& surface,
-                        const ShellSection& section) {
-  GridMesh g;
-  g.n1 = n1;
-  g.n2 = n2;
-  for (int j = 0; j <= n2; ++j) {
-    for (int i = 0; i <= n1; ++i)
-      g.model.nodes_m.push_back(surface(double(i) / n1, double(j) / n2));
-  }
-  for (int j = 0; j < n2; ++j) {
-    for (int i = 0; i < n1; ++i) {
-      g.model.quads.push_back(
-          {g.Node(i, j), g.Node(i + 1, j), g.Node(i + 1, j + 1), g.Node(i, j + 1)});
-      g.model.section_of_element.push_back(0);
-    }
-  }
-  g.model.sections.push_back(section);
-  return g;
-}
-
-// Fixes `components` (0–5) to zero on every node of grid line i = const (s_line) or j = const.
-inline void FixLineI(const GridMesh& g, int i, std::initializer_list<int> components,
-                     LinearStaticProblem* p) {
-  for (int j = 0; j <= g.n2; ++j) {
-    for (int c : components) p->constraints.push_back({g.Node(i, j), c, 0.0});
-  }
-}
-inline void FixLineJ(const GridMesh& g, int j, std::initializer_list<int> components,
-                     LinearStaticProblem* p) {
-  for (int i = 0; i <= g.n1; ++i) {
-    for (int c : components) p->constraints.push_back({g.Node(i, j), c, 0.0});
-  }
-}
-
-// Removes duplicates (corner nodes on two lines) keeping the first; values are all zero here.
-inline void Deduplicate(LinearStaticProblem* p) {
-  std::vector<DofConstraint> out;
-  std::vector<bool> seen;
-  for (const DofConstraint& c : p->constraints) {
-    const auto dof = static_cast<std::size_t>(GlobalDof(c.node, c.component));
-    if (seen.size() <= dof) seen.resize(dof + 1, false);
-    if (!seen[dof]) out.push_back(c);
-    seen[dof] = true;
-  }
-  p->constraints = out;
-}
+// The meshes and grid-line constraints live in the engine (structure/benchmark_mesh.hpp), shared
+// with the verification problems of structure/verification.hpp.
+using structure::Deduplicate;
+using structure::FixLineI;
+using structure::FixLineJ;
+using structure::GridMesh;
+using structure::MapGrid;
 
 struct ConvergenceRow {
   std::string mesh;

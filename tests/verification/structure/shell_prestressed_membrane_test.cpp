@@ -8,7 +8,8 @@
 // (n/a)²)). a = 1 m, h = 1 mm steel (E = 210 GPa, ν = 0.3, ρ = 7850 kg/m³), N0 = 1 kN/m: the
 // membrane term N0 k² is 2.6× the bending term D k⁴ for (1,1) and 0.65× for (2,2), so both are
 // exercised. Supports and reduction as shell_plate_frequencies_test.cpp (hard simple support,
-// in-plane and drilling DOFs fixed). The in-plane part of K_σ then acts on fixed DOFs only.
+// in-plane and drilling DOFs fixed; structure::SquarePlateFrequencies, verification.hpp). The
+// in-plane part of K_σ then acts on fixed DOFs only.
 // Three tests: the given N0 on a mesh sequence; its membrane limit (h = 0.1 mm); and the pre-stress
 // recovered by ElementMembraneResultants from a static stretch (anisotropic Nx ≠ Ny).
 #include <gtest/gtest.h>
@@ -19,38 +20,25 @@
 #include "structure/geometric_stiffness.hpp"
 #include "structure/modal.hpp"
 #include "structure/stress_resultants.hpp"
+#include "structure/verification.hpp"
 
 namespace tpn::structure {
 namespace {
 
 using shell_test::kPi;
 
-constexpr double kSide = 1.0, kE = 210e9, kNu = 0.3, kRho = 7850;
+// The plate of structure::SquarePlate: a = 1 m, steel (E = 210 GPa, ν = 0.3, ρ = 7850 kg/m³).
+constexpr SquarePlate kPlate{};
+constexpr double kSide = kPlate.side_m, kE = kPlate.E_Pa, kNu = kPlate.nu,
+                 kRho = kPlate.density_kg_m3;
 constexpr double kTension_N_m = 1000;
 
+// The tensioned plate (structure::SquarePlateFrequencies with a given uniform N0).
 std::vector<double> LowestPrestressedFrequencies(int n, int modes, double thickness_m) {
-  const shell_test::GridMesh g = shell_test::MapGrid(
-      n, n, [](double s, double t) { return Eigen::Vector3d(kSide * s, kSide * t, 0); },
-      IsotropicSection(kE, kNu, thickness_m, kRho));
-  LinearStaticProblem p;
-  for (std::size_t node = 0; node < g.model.nodes_m.size(); ++node) {
-    for (int c : {0, 1, 5}) p.constraints.push_back({static_cast<int>(node), c, 0.0});
-  }
-  shell_test::FixLineI(g, 0, {2, 3}, &p);
-  shell_test::FixLineI(g, n, {2, 3}, &p);
-  shell_test::FixLineJ(g, 0, {2, 4}, &p);
-  shell_test::FixLineJ(g, n, {2, 4}, &p);
-  const FreeDofs free = FreeDofsAfter(g.model.DofCount(), p.constraints);
-  const AssemblyOptions options;
-  const std::vector<Eigen::Vector3d> prestress(g.model.quads.size(),
-                                               Eigen::Vector3d(kTension_N_m, kTension_N_m, 0));
-  const Eigen::SparseMatrix<double> k =
-      AssembleStiffness(g.model, options) + AssembleGeometricStiffness(g.model, prestress, options);
-  ModalOptions modal;
-  modal.modes = modes;
-  return LowestModes(RestrictToFree(k, free), RestrictToFree(AssembleMass(g.model, options), free),
-                     modal)
-      .frequencies_Hz;
+  SquarePlate plate;
+  plate.thickness_m = thickness_m;
+  plate.tension_N_m = kTension_N_m;
+  return SquarePlateFrequencies(plate, n, modes);
 }
 
 TEST(ShellPrestressedMembrane, TensionedPlateFrequenciesConvergeToNavier) {
