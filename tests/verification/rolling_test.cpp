@@ -12,6 +12,7 @@
 #include <oneapi/tbb/global_control.h>
 
 #include "contact/rolling.hpp"
+#include "contact/verification.hpp"
 #include "core/case.hpp"
 #include "pavement/surface.hpp"
 #include "structure/tire_structure.hpp"
@@ -25,13 +26,10 @@ const structure::TireStructure& QuickTire() {
   return tire;
 }
 
+// contact::RollingVerificationOptions (verification.hpp), shared with `tpn verify contact`:
+// frictionless runs are undamped too.
 RollingOptions Options(double friction, double revolutions = 0.5, double settle = 0.5) {
-  RollingOptions o;
-  o.footprint.contact.friction = friction;
-  o.damping_ratio = friction == 0.0 ? 0.0 : o.damping_ratio;  // frictionless: no dissipation
-  o.revolutions = revolutions;
-  o.settle_revolutions = settle;
-  return o;
+  return RollingVerificationOptions(friction, revolutions, settle);
 }
 
 RollingResult RollQuick(const RollingSetup& setup, const RollingOptions& options) {

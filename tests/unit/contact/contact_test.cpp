@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "contact/footprint.hpp"
+#include "contact/verification.hpp"
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "pavement/motion.hpp"
@@ -72,32 +73,26 @@ TEST(EvaluateContact, PenaltyForceIsStiffnessTimesPenetrationOfTheOuterSurface) 
 }
 
 TEST(EvaluateContact, StickThenSlipFollowsCoulombWithHistory) {
-  Fixture f({{0, 0, -0.299}});
-  // Lands at 1 mm penetration: λA = 1e9·1e-3·2e-4 = 200 N, capacity μλA = 100 N.
-  const ContactEvaluation landed = f.Evaluate(-0.298);
-  ASSERT_EQ(landed.nodes[0].state, NodeState::kStick);
-  EXPECT_NEAR(landed.force.head<2>().norm(), 0.0, 1e-12);  // sticks where it lands
+  // contact::SlideOneNode (verification.hpp), shared with `tpn verify contact`: one node lands at
+  // 1 mm penetration: λA = 1e9·1e-3·2e-4 = 200 N, capacity μλA = 100 N (μ = 0.5).
+  const SlidingNodeRun run = SlideOneNode(SlidingNode{});
+  ASSERT_EQ(run.landed.nodes[0].state, NodeState::kStick);
+  EXPECT_NEAR(run.landed.force(2), 200.0, 1e-9);
+  EXPECT_NEAR(run.landed.force.head<2>().norm(), 0.0, 1e-12);  // sticks where it lands
   // Moved 0.2 mm along x: trial t = −ε_T A ξ = −40 N < 100 N: stick.
-  f.state.displacement_m[0].x() = 2e-4;
-  const ContactEvaluation stick = f.Evaluate(-0.298, landed.history);
-  EXPECT_EQ(stick.nodes[0].state, NodeState::kStick);
-  EXPECT_NEAR(stick.force(0), -40.0, 1e-9);
+  EXPECT_EQ(run.stick.nodes[0].state, NodeState::kStick);
+  EXPECT_NEAR(run.stick.force(0), -40.0, 1e-9);
   // Moved 1 mm: trial 200 N > 100 N: slips with |t| = μλA = 100 N, stick point moved so that the
   // spring holds ξ = μλ/ε_T = 0.5 mm, slip path 0.5 mm.
-  f.state.displacement_m[0].x() = 1e-3;
-  const ContactEvaluation slip = f.Evaluate(-0.298, landed.history);
-  EXPECT_EQ(slip.nodes[0].state, NodeState::kSlip);
-  EXPECT_NEAR(slip.force(0), -100.0, 1e-9);
-  EXPECT_NEAR(slip.history[0].anchor_m.x(), 0.5e-3, 1e-15);
-  EXPECT_NEAR(slip.history[0].slip_m, 0.5e-3, 1e-15);
+  EXPECT_EQ(run.slip.nodes[0].state, NodeState::kSlip);
+  EXPECT_NEAR(run.slip.force(0), -100.0, 1e-9);
+  EXPECT_NEAR(run.slip.history[0].anchor_m.x(), 0.5e-3, 1e-15);
+  EXPECT_NEAR(run.slip.history[0].slip_m, 0.5e-3, 1e-15);
   // From the slipped history, moving back by 0.3 mm unloads elastically: t = −ε_T A·0.2 mm.
-  f.state.displacement_m[0].x() = 0.7e-3;
-  const ContactEvaluation back = f.Evaluate(-0.298, slip.history);
-  EXPECT_EQ(back.nodes[0].state, NodeState::kStick);
-  EXPECT_NEAR(back.force(0), -40.0, 1e-9);
+  EXPECT_EQ(run.back.nodes[0].state, NodeState::kStick);
+  EXPECT_NEAR(run.back.force(0), -40.0, 1e-9);
   // Frictionless: no tangential force at all.
-  f.contact.friction = 0.0;
-  EXPECT_NEAR(f.Evaluate(-0.298, landed.history).force(0), 0.0, 1e-12);
+  EXPECT_NEAR(run.frictionless.force(0), 0.0, 1e-12);
 }
 
 TEST(EvaluateContact, MovingPavementDragsAStuckNode) {

@@ -1,45 +1,22 @@
 // TracePatch (contact/patch.hpp): the interpolated edge, area and extents of a contact region on a
-// tire-like grid (stations periodic with station 0 at x = 0, as the tire's lowest meridian).
+// tire-like grid (stations periodic with station 0 at x = 0, as the tire's lowest meridian). The
+// grids and their gap fields are contact/verification.hpp's, shared with `tpn verify contact`.
 #include "contact/patch.hpp"
 
 #include <cmath>
-#include <functional>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "contact/verification.hpp"
+
 namespace tpn::contact {
 namespace {
 
-// N stations at spacing hx with station 0 at x = 0 and stations N/2 … N−1 at negative x (the
-// grid wraps between them, as a tire's circumference does), n meridional nodes centred on y = 0.
-PatchGrid TireLikeGrid(int stations, int meridional, double hx, double hy,
-                       const std::function<double(double, double)>& gap) {
-  PatchGrid g;
-  g.stations = stations;
-  g.meridional = meridional;
-  for (int j = 0; j < stations; ++j) {
-    const double x = hx * (j < stations / 2 ? j : j - stations);
-    for (int i = 0; i < meridional; ++i) {
-      const double y = hy * (i - (meridional - 1) / 2);
-      g.position_m.emplace_back(x, y);
-      g.gap_m.push_back(gap(x, y));
-    }
-  }
-  return g;
-}
-
-// An elliptical patch with semi-axes (a, b) whose gap grows quadratically outside it, as a smooth
-// surface leaving the road tangentially: g = c·s², s = √((x/a)² + (y/b)²) − 1.
-double EllipseGap(double x, double y, double a, double b) {
-  const double s = std::sqrt((x / a) * (x / a) + (y / b) * (y / b)) - 1.0;
-  return s <= 0.0 ? -1e-4 : 0.05 * s * s;
-}
-
 TEST(TracePatch, QuadraticDepartureRecoversTheEdgeExactlyOnTheAxes) {
-  const double a = 0.062, b = 0.041;  // m, edges between nodes on both axes
-  const PatchGrid g = TireLikeGrid(80, 41, 0.025, 0.009,
-                                   [&](double x, double y) { return EllipseGap(x, y, a, b); });
+  const EllipticPatch ellipse;  // a = 62 mm, b = 41 mm: edges between nodes on both axes
+  const double a = ellipse.semi_length_m, b = ellipse.semi_width_m;
+  const PatchGrid g = EllipticPatchGrid(ellipse);
   const PatchOutline p = TracePatch(g);
   ASSERT_FALSE(p.Empty());
   ASSERT_EQ(p.loops_m.size(), 1u);
@@ -59,11 +36,9 @@ TEST(TracePatch, QuadraticDepartureRecoversTheEdgeExactlyOnTheAxes) {
 TEST(TracePatch, RigidCylinderCutByThePlaneUsesTheQuadraticThroughThreeNodes) {
   // A rigid cylinder of radius R pressed by δ: g = x²/(2R) − δ, crossing zero at a slope, where
   // the √g rule would put the edge beyond the last node in contact. Exact half-length √(2Rδ).
-  const double radius = 0.3, depth = 0.012, hx = 0.025;
-  const double half = std::sqrt(2 * radius * depth);  // 84.85 mm
-  const PatchGrid g = TireLikeGrid(80, 21, hx, 0.01, [&](double x, double y) {
-    return std::abs(y) <= 0.05 ? x * x / (2 * radius) - depth : 1.0;
-  });
+  const CylinderCut cut;  // R = 0.3 m, δ = 12 mm, 25 mm stations
+  const double half = std::sqrt(2 * cut.radius_m * cut.depth_m);  // 84.85 mm
+  const PatchGrid g = CylinderCutGrid(cut);
   const PatchOutline p = TracePatch(g);
   // Reference 2√(2Rδ): the gap is exactly quadratic, so the fit is exact (round-off).
   EXPECT_NEAR(p.length_m, 2 * half, 1e-12);
@@ -76,8 +51,12 @@ TEST(TracePatch, RigidCylinderCutByThePlaneUsesTheQuadraticThroughThreeNodes) {
 TEST(TracePatch, PatchAcrossTheStationSeamIsOneLoop) {
   // Centred at x = 0: stations 0, 1, 2 and N−1, N−2 are in contact; the seam between stations
   // N/2 − 1 and N/2 (far from the patch) must not matter, the one at 0 / N − 1 is inside it.
-  const PatchGrid g = TireLikeGrid(
-      24, 15, 0.03, 0.01, [&](double x, double y) { return EllipseGap(x, y, 0.07, 0.05); });
+  const PatchGrid g = EllipticPatchGrid({.semi_length_m = 0.07,
+                                         .semi_width_m = 0.05,
+                                         .stations = 24,
+                                         .meridional = 15,
+                                         .station_spacing_m = 0.03,
+                                         .meridional_spacing_m = 0.01});
   const PatchOutline p = TracePatch(g);
   ASSERT_EQ(p.loops_m.size(), 1u);
   EXPECT_NEAR(p.length_m, 0.14, 1e-12);  // exact by the √g rule on the axis (first test)
