@@ -169,6 +169,8 @@ struct LineLayout {
   double width = 0, height = 0;
   double left = 0, top = 0, plot_width = 0, plot_height = 0;
   double log_lo = 0, log_hi = 0;  // log10 of the x range
+  // The y range: dB with a tick step, or (log_y) log10 of whole decades.
+  bool log_y = false;
   double lo_dB = 0, hi_dB = 0, step_dB = 10;
 
   double Bottom() const { return top + plot_height; }
@@ -176,11 +178,14 @@ struct LineLayout {
   double X(double x) const {
     return left + plot_width * (std::log10(x) - log_lo) / (log_hi - log_lo);
   }
-  double Y(double v) const { return top + plot_height * (hi_dB - v) / (hi_dB - lo_dB); }
+  double Y(double v) const {
+    const double w = log_y ? std::log10(v) : v;
+    return top + plot_height * (hi_dB - w) / (hi_dB - lo_dB);
+  }
 };
 
-bool Drawable(const LineSeries& s, size_t k) {
-  return std::isfinite(s.x[k]) && s.x[k] > 0.0 && std::isfinite(s.y[k]);
+bool Drawable(const LineSeries& s, size_t k, bool log_y) {
+  return std::isfinite(s.x[k]) && s.x[k] > 0.0 && std::isfinite(s.y[k]) && (!log_y || s.y[k] > 0.0);
 }
 
 size_t PointCount(const LineSeries& s) {
@@ -189,21 +194,23 @@ size_t PointCount(const LineSeries& s) {
 
 LineLayout MakeLineLayout(const LineChart& chart) {
   LineLayout l;
+  l.log_y = chart.log_y;
   double x_lo = INFINITY, x_hi = -INFINITY, lo = INFINITY, hi = -INFINITY;
   for (const LineSeries& s : chart.series) {
     for (size_t k = 0; k < PointCount(s); ++k) {
-      if (!Drawable(s, k)) continue;
+      if (!Drawable(s, k, l.log_y)) continue;
+      const double y = l.log_y ? std::log10(s.y[k]) : s.y[k];
       x_lo = std::min(x_lo, s.x[k]);
       x_hi = std::max(x_hi, s.x[k]);
-      lo = std::min(lo, s.y[k]);
-      hi = std::max(hi, s.y[k]);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
     }
   }
   if (x_lo > x_hi) {  // nothing to draw
     x_lo = 10.0;
     x_hi = 1000.0;
     lo = 0.0;
-    hi = 10.0;
+    hi = l.log_y ? 1.0 : 10.0;
   }
   l.log_lo = std::log10(x_lo);
   l.log_hi = std::log10(x_hi);
@@ -211,12 +218,18 @@ LineLayout MakeLineLayout(const LineChart& chart) {
     l.log_lo -= 0.5;
     l.log_hi += 0.5;
   }
-  for (const double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
-    l.step_dB = step;
-    if (std::ceil(hi / step) - std::floor(lo / step) <= 10.0) break;
+  if (l.log_y) {  // whole decades, at least one
+    l.step_dB = 1.0;
+    l.lo_dB = std::floor(lo);
+    l.hi_dB = std::max(std::ceil(hi), l.lo_dB + 1.0);
+  } else {
+    for (const double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+      l.step_dB = step;
+      if (std::ceil(hi / step) - std::floor(lo / step) <= 10.0) break;
+    }
+    l.lo_dB = l.step_dB * std::floor(lo / l.step_dB);
+    l.hi_dB = std::max(l.step_dB * std::ceil(hi / l.step_dB), l.lo_dB + l.step_dB);
   }
-  l.lo_dB = l.step_dB * std::floor(lo / l.step_dB);
-  l.hi_dB = std::max(l.step_dB * std::ceil(hi / l.step_dB), l.lo_dB + l.step_dB);
 
   size_t legend_chars = 0;
   for (const LineSeries& s : chart.series) legend_chars = std::max(legend_chars, s.name.size());
@@ -228,6 +241,24 @@ LineLayout MakeLineLayout(const LineChart& chart) {
   l.width = std::ceil(l.left + l.plot_width + 24.0 + legend_width + 16.0);
   l.height = std::ceil(l.Bottom() + 24.0 + 28.0 + 16.0 * SplitLines(chart.footnote).size() + 12.0);
   return l;
+}
+
+// The y axis' ticks as values: every step of the dB range, or (log_y) 1 × 10ᵏ per decade and
+// 2, 5 × 10ᵏ as well over at most two decades.
+std::vector<double> YTicks(const LineLayout& l) {
+  std::vector<double> ticks;
+  if (!l.log_y) {
+    for (double v = l.lo_dB; v <= l.hi_dB + 1e-9; v += l.step_dB) ticks.push_back(v);
+    return ticks;
+  }
+  const bool fine = l.hi_dB - l.lo_dB <= 2.0;
+  for (int e = static_cast<int>(l.lo_dB); e <= static_cast<int>(l.hi_dB); ++e) {
+    for (const double m : {1.0, 2.0, 5.0}) {
+      if (m > 1.0 && (!fine || e == static_cast<int>(l.hi_dB))) continue;
+      ticks.push_back(m * std::pow(10.0, e));
+    }
+  }
+  return ticks;
 }
 
 // The 1-2-5 ticks of the log axis within its range (a little slack for rounding at the ends).
@@ -254,17 +285,18 @@ void AppendLineAxes(const LineChart& chart, const LineLayout& l, Out out) {
                    "stroke=\"{3}\"/>\n",
                    l.X(t), l.top, l.Bottom(), decade ? "#c8c8c8" : "#ececec");
   }
-  for (double v = l.lo_dB + l.step_dB; v <= l.hi_dB + 1e-9; v += l.step_dB) {
+  const std::vector<double> y_ticks = YTicks(l);
+  for (size_t k = 1; k < y_ticks.size(); ++k) {
     fmt::format_to(out,
                    "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" "
                    "stroke=\"#e3e3e3\"/>\n",
-                   l.left, l.Y(v), l.Right(), l.Y(v));
+                   l.left, l.Y(y_ticks[k]), l.Right(), l.Y(y_ticks[k]));
   }
   fmt::format_to(
       out, "</g>\n<g class=\"y-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"end\">\n");
-  for (double v = l.lo_dB; v <= l.hi_dB + 1e-9; v += l.step_dB) {
-    fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{:.0f}</text>\n",
-                   l.left - 8.0, l.Y(v), v);
+  for (const double v : y_ticks) {
+    fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{}</text>\n", l.left - 8.0,
+                   l.Y(v), l.log_y ? fmt::format("{:g}", v) : fmt::format("{:.0f}", v));
   }
   fmt::format_to(
       out, "</g>\n<g class=\"x-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"middle\">\n");
@@ -296,7 +328,7 @@ void AppendLines(const LineChart& chart, const LineLayout& l, Out out) {
     std::string d;
     bool pen_down = false;
     for (size_t k = 0; k < PointCount(series); ++k) {
-      if (!Drawable(series, k)) {
+      if (!Drawable(series, k, l.log_y)) {
         pen_down = false;
         continue;
       }
@@ -307,6 +339,15 @@ void AppendLines(const LineChart& chart, const LineLayout& l, Out out) {
     if (d.empty()) continue;
     fmt::format_to(out, "<path class=\"series\" stroke=\"{}\" d=\"{}\"><title>{}</title></path>\n",
                    XmlEscape(LineColor(series, s)), d, XmlEscape(series.name));
+    if (!chart.markers) continue;
+    for (size_t k = 0; k < PointCount(series); ++k) {
+      if (!Drawable(series, k, l.log_y)) continue;
+      fmt::format_to(out,
+                     "<circle class=\"marker\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\" "
+                     "stroke=\"none\"><title>{:g}, {:g}</title></circle>\n",
+                     l.X(series.x[k]), l.Y(series.y[k]), XmlEscape(LineColor(series, s)),
+                     series.x[k], series.y[k]);
+    }
   }
   fmt::format_to(out, "</g>\n");
 }

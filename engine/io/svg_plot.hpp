@@ -38,7 +38,7 @@ std::string BandChartSvg(const BandChart& chart);
 struct LineSeries {
   std::string name;       // legend text ("point mobility, crown")
   std::vector<double> x;  // > 0, on the log axis
-  std::vector<double> y;  // dB
+  std::vector<double> y;  // dB (or, on a log_y chart, > 0)
   std::string color;      // any SVG colour; empty picks from the bar charts' palette
 };
 
@@ -48,6 +48,9 @@ struct LineChart {
   std::string y_label;  // "Mobility (dB re 1 m/(s·N))"
   std::vector<LineSeries> series;
   std::string footnote;  // small print under the chart; '\n' starts a new line
+  // A logarithmic y axis too (log–log: errors against resolution); points with y ≤ 0 are gaps.
+  bool log_y = false;
+  bool markers = false;  // a dot at every drawn point (sparse data: convergence studies)
 };
 
 // The chart as SVG text: a logarithmic x axis spanning the drawn points' x range (exactly), with
@@ -56,7 +59,8 @@ struct LineChart {
 // at most 10 intervals); one <path> polyline per series, a legend on the right, the title above,
 // the axis labels and the footnote below. All text is XML-escaped; numbers have fixed precision,
 // so equal charts give byte-identical files. With no drawable point the axes are 10…1000 and
-// 0…10 dB.
+// 0…10 dB. With log_y the y axis spans the drawn points' y rounded outward to whole decades,
+// ticks at 1 × 10ᵏ (and 2, 5 × 10ᵏ when it spans at most two decades).
 std::string LineChartSvg(const LineChart& chart);
 
 }  // namespace tpn::io

@@ -1,6 +1,6 @@
 // BandChartSvg: well-formed standalone SVG, one bar per finite value, escaped text, 10 dB ticks
 // chosen from the data, byte-identical output for equal charts. LineChartSvg: the same for a
-// line plot on a log-frequency axis with 1-2-5 ticks.
+// line plot on a log-frequency axis with 1-2-5 ticks, and on log–log axes with markers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -183,6 +183,46 @@ TEST(LineChartSvg, HasOneTwoFiveTicksOnTheLogAxisAndDecibelTicks) {
   const std::string s2 = LineChartSvg(one);
   EXPECT_NE(s2.find(">10</text>"), std::string::npos);
   EXPECT_NE(s2.find(">1000</text>"), std::string::npos);
+}
+
+TEST(LineChartSvg, LogLogChartHasDecadeTicksGapsAtNonPositiveValuesAndMarkers) {
+  // A convergence study: errors 4e-2 … 3e-4 against 4 … 32 cells, one point ≤ 0 (not drawable).
+  LineChart chart;
+  chart.log_y = true;
+  chart.markers = true;
+  chart.x_label = "quads per side";
+  chart.series = {{"error", {4.0, 8.0, 16.0, 32.0, 64.0}, {4e-2, 1e-2, 2.5e-3, 3e-4, 0.0}, ""}};
+  const std::string svg = LineChartSvg(chart);
+  EXPECT_EQ(XmlProblem(svg), "");
+  // Whole decades around 3e-4 … 4e-2: 1e-4 … 0.1, four decades, so 1 × 10ᵏ ticks only.
+  for (const char* tick : {">0.0001</text>", ">0.001</text>", ">0.01</text>", ">0.1</text>"}) {
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  }
+  EXPECT_EQ(svg.find(">0.002</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">1</text>"), std::string::npos);
+  // The x axis spans the drawable points only (64 has y = 0): 4 … 32.
+  EXPECT_EQ(svg.find(">50</text>"), std::string::npos);
+  EXPECT_EQ(Count(svg, "<circle class=\"marker\""), 4u);
+  const size_t first = svg.find("<path class=\"series\"");
+  const std::string d = svg.substr(first, svg.find("</path>", first) - first);
+  EXPECT_EQ(Count(d, "M"), 1u) << d;
+  EXPECT_EQ(Count(d, "L"), 3u) << d;
+  // Equal ratios map to equal heights: 4e-2 → 1e-2 → 2.5e-3 (a factor 4 each) are evenly spaced.
+  const auto y_of = [&](size_t k) {
+    size_t at = 0;
+    for (size_t i = 0; i <= k; ++i) at = svg.find("<circle class=\"marker\"", at + 1);
+    const size_t cy = svg.find("cy=\"", at) + 4;
+    return std::stod(svg.substr(cy, svg.find('"', cy) - cy));
+  };
+  EXPECT_NEAR(y_of(1) - y_of(0), y_of(2) - y_of(1), 0.02);
+  // Over at most two decades the 2 and 5 ticks appear too.
+  LineChart narrow = chart;
+  narrow.series = {{"e", {1.0, 2.0}, {0.02, 0.005}, ""}};
+  const std::string s2 = LineChartSvg(narrow);
+  for (const char* tick : {">0.001</text>", ">0.002</text>", ">0.005</text>", ">0.01</text>",
+                           ">0.02</text>", ">0.05</text>", ">0.1</text>"}) {
+    EXPECT_NE(s2.find(tick), std::string::npos) << tick;
+  }
 }
 
 TEST(LineChartSvg, ShowsAndEscapesTitleLabelsLegendAndFootnote) {
