@@ -596,12 +596,14 @@ TEST(TpnCli, FrfDirectCoversTheWholeBandAndAgreesWithTheModalSumWellBelowItsTopM
   EXPECT_GE(compared, 15);
 }
 
-// The data lines of verify_acoustics.csv ending in ",true" and in anything else.
+// The data lines of a verify_<suite>.csv ending in ",true" and in anything else.
 std::pair<int, int> PassedAndFailedRows(const fs::path& csv) {
   std::ifstream in(csv);
+  EXPECT_TRUE(in) << csv;
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "case,quantity,computed,reference,error,error_unit,tolerance,passed");
+  EXPECT_EQ(line,
+            "case,quantity,computed,reference,reference_source,error,error_unit,tolerance,passed");
   int passed = 0, failed = 0;
   while (std::getline(in, line)) {
     if (line.ends_with(",true")) {
@@ -620,7 +622,8 @@ TEST(TpnCli, VerifyAcousticsQuickPassesEveryCheckAndWritesCsvAndSummary) {
   Scratch s("verify_acoustics");
   const CommandResult run = Tpn("verify acoustics --preset quick --out v", s.dir());
   ASSERT_EQ(run.status, 0) << run.out << run.err;
-  EXPECT_NE(run.out.find("[1/6] Tam pulse, 10, 20 cells per wavelength"), std::string::npos)
+  EXPECT_NE(run.out.find("[1/6] acoustics: Tam pulse, 10, 20 cells per wavelength"),
+            std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("L2 order, 10->20 ppw"), std::string::npos) << run.out;
   const auto [passed, failed] = PassedAndFailedRows(s.dir() / "v/verify_acoustics.csv");
@@ -658,7 +661,9 @@ TEST(TpnCli, VerifyRejectsUnknownTargetsPresetsAndCasesWithExitTwo) {
   const CommandResult what = Tpn("verify nonsense", s.dir());
   EXPECT_EQ(what.status, 2);
   EXPECT_NE(what.err.find("nonsense"), std::string::npos) << what.err;
-  EXPECT_NE(what.err.find("accepted: acoustics, coupling"), std::string::npos) << what.err;
+  EXPECT_NE(what.err.find("accepted: all, structure, contact, acoustics, coupling"),
+            std::string::npos)
+      << what.err;
   const CommandResult preset = Tpn("verify acoustics --preset fine", s.dir());
   EXPECT_EQ(preset.status, 2);
   EXPECT_NE(preset.err.find("quick or standard"), std::string::npos) << preset.err;
@@ -666,12 +671,120 @@ TEST(TpnCli, VerifyRejectsUnknownTargetsPresetsAndCasesWithExitTwo) {
   EXPECT_EQ(only.status, 2);
   EXPECT_NE(only.err.find("'--only' = vortex"), std::string::npos) << only.err;
   EXPECT_NE(only.err.find("taylor-green"), std::string::npos) << only.err;
-  EXPECT_EQ(Tpn("verify", s.dir()).status, 2);
+  const CommandResult all = Tpn("verify all --only patch,vortex", s.dir());
+  EXPECT_EQ(all.status, 2);
+  EXPECT_NE(all.err.find("sliding-node"), std::string::npos) << all.err;  // every suite's cases
+  const CommandResult tire = Tpn("verify contact --tire-case missing.toml", s.dir());
+  EXPECT_EQ(tire.status, 2);
+  EXPECT_NE(tire.err.find("missing.toml"), std::string::npos) << tire.err;
+  EXPECT_EQ(all.out.find("[1/"), std::string::npos) << "nothing may run: " << all.out;
   EXPECT_FALSE(fs::exists(s.dir() / "results"));  // nothing run, nothing written
   // --only runs the named cases alone.
   const CommandResult smagorinsky = Tpn("verify acoustics --only smagorinsky --out v", s.dir());
   EXPECT_EQ(smagorinsky.status, 0) << smagorinsky.err;
   EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_acoustics.csv"), std::make_pair(2, 0));
+}
+
+// The text of a file.
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(TpnCli, VerifyStructureQuickPassesAndWritesTheReportWithEveryCheck) {
+  // The whole structure suite at the quick sizes (the meshes of tests/verification/structure,
+  // ≈ 5 s on two cores): every check passes, and verification_report.html holds one table row
+  // per CSV row, the references' sources, the run's identity and the convergence plots.
+  Scratch s("verify_structure");
+  const CommandResult run = Tpn("verify structure --preset quick --out v", s.dir());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("[1/10] structure: MacNeal-Harder patch test"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("[10/10] structure: free ring frequencies"), std::string::npos);
+  const auto [passed, failed] = PassedAndFailedRows(s.dir() / "v/verify_structure.csv");
+  EXPECT_EQ(failed, 0);
+  // Patch 6, Scordelis-Lo 1, pinched cylinder 1, hemisphere 1, twisted beam 2, end moment 4,
+  // pressurised cylinder 6, plate 4, tensioned plate 4 + membrane limit 4, ring 3.
+  EXPECT_EQ(passed, 36);
+  const std::string html = Slurp(s.dir() / "v/verification_report.html");
+  ASSERT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+  std::size_t rows = 0;
+  for (std::size_t at = html.find("<tr class=\"check\">"); at != std::string::npos;
+       at = html.find("<tr class=\"check\">", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 36u);
+  for (const char* piece :
+       {"0.3024, MacNeal &amp; Harder 1985 test 6", "Navier, Leissa 1969", "preset <b>quick</b>",
+        "tpn verify structure --preset quick", "total wall time", "class=\"pass\"",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\"", ">Scordelis-Lo roof</text>",
+        "observed order 2.0"}) {
+    EXPECT_NE(html.find(piece), std::string::npos) << piece;
+  }
+  EXPECT_EQ(html.find("class=\"fail\""), std::string::npos);
+  // Self-contained: no scripts, images, style sheets or links to anything outside the page.
+  for (const char* external : {"<script", "<img", "<link", "src=", "href=\"http"})
+    EXPECT_EQ(html.find(external), std::string::npos) << external;
+  std::ifstream in(s.dir() / "v/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["rows"].size(), 36U);
+  // Each check's quantity is in the report (none has characters that HTML escapes).
+  for (const auto& row : j["rows"]) {
+    std::string cell = ">";
+    cell += row["quantity"].get<std::string>();
+    cell += "</td>";
+    EXPECT_NE(html.find(cell), std::string::npos) << cell;
+  }
+  EXPECT_EQ(j["suites"].size(), 1U);
+  EXPECT_EQ(j["report"], "verification_report.html");
+  EXPECT_TRUE(j["passed"].get<bool>());
+}
+
+TEST(TpnCli, VerifyContactChecksThePenaltyCoulombPatchAndEnergyBalance) {
+  // Four of the contact suite's cases (≈ 3 s): the one-node laws, the patch tracer, the quick
+  // tire's footprint and one frictionless revolution (the whole suite rolls four more runs).
+  Scratch s("verify_contact");
+  const CommandResult run =
+      Tpn("verify contact --only sliding-node,patch-outline,footprint,frictionless-rolling --out v",
+          s.dir());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  // Sliding node 6, patch outline 4, footprint 4, frictionless rolling 4.
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_contact.csv"), std::make_pair(18, 0));
+  const std::string html = Slurp(s.dir() / "v/verification_report.html");
+  EXPECT_NE(html.find("max energy balance error / energy"), std::string::npos);
+  EXPECT_NE(html.find("Coulomb: |t| &lt;= mu p"), std::string::npos);
+}
+
+TEST(TpnCli, VerifyAllRunsEverySuiteInOrderAndReportsEach) {
+  // No suite name: all four, in order; --only picks one quick case of each.
+  Scratch s("verify_all");
+  const CommandResult run =
+      Tpn("verify --only smagorinsky,piston,sliding-node,patch --out v", s.dir());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  const std::size_t structure = run.out.find("[1/4] structure:");
+  const std::size_t contact = run.out.find("[2/4] contact:");
+  const std::size_t acoustics = run.out.find("[3/4] acoustics:");
+  const std::size_t coupling = run.out.find("[4/4] coupling:");
+  ASSERT_NE(coupling, std::string::npos) << run.out;
+  EXPECT_LT(structure, contact);
+  EXPECT_LT(contact, acoustics);
+  EXPECT_LT(acoustics, coupling);
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_structure.csv"), std::make_pair(6, 0));
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_contact.csv"), std::make_pair(6, 0));
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_acoustics.csv"), std::make_pair(2, 0));
+  EXPECT_EQ(PassedAndFailedRows(s.dir() / "v/verify_coupling.csv"), std::make_pair(2, 0));
+  const std::string html = Slurp(s.dir() / "v/verification_report.html");
+  for (const char* id : {"id=\"suite-structure\"", "id=\"suite-contact\"", "id=\"suite-acoustics\"",
+                         "id=\"suite-coupling\""})
+    EXPECT_NE(html.find(id), std::string::npos) << id;
+  std::ifstream in(s.dir() / "v/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["suites"].size(), 4U);
+  EXPECT_EQ(j["suites"][0]["suite"], "structure");
+  EXPECT_EQ(j["suites"][3]["suite"], "coupling");
+  EXPECT_EQ(j["rows"].size(), 16U);
 }
 
 }  // namespace
