@@ -215,6 +215,8 @@ struct LineLayout {
   double left = 0, top = 0, plot_width = 0, plot_height = 0;
   bool log_x = true;
   double x_lo = 0, x_hi = 0;  // the x range, as log10 of it on a logarithmic axis
+  // The y range with its tick step, or (log_y) log10 of whole decades.
+  bool log_y = false;
   double y_lo = 0, y_hi = 0, y_step = 10;
 
   double Bottom() const { return top + plot_height; }
@@ -222,12 +224,15 @@ struct LineLayout {
   double X(double x) const {
     return left + plot_width * ((log_x ? std::log10(x) : x) - x_lo) / (x_hi - x_lo);
   }
-  double Y(double v) const { return top + plot_height * (y_hi - v) / (y_hi - y_lo); }
+  double Y(double v) const {
+    const double w = log_y ? std::log10(v) : v;
+    return top + plot_height * (y_hi - w) / (y_hi - y_lo);
+  }
 };
 
 bool Drawable(const LineChart& chart, const LineSeries& s, size_t k) {
   return std::isfinite(s.x[k]) && std::isfinite(s.y[k]) &&
-         (chart.x_scale == AxisScale::kLinear || s.x[k] > 0.0);
+         (chart.x_scale == AxisScale::kLinear || s.x[k] > 0.0) && (!chart.log_y || s.y[k] > 0.0);
 }
 
 size_t PointCount(const LineSeries& s) {
@@ -237,21 +242,23 @@ size_t PointCount(const LineSeries& s) {
 LineLayout MakeLineLayout(const LineChart& chart) {
   LineLayout l;
   l.log_x = chart.x_scale == AxisScale::kLogarithmic;
+  l.log_y = chart.log_y;
   double x_lo = INFINITY, x_hi = -INFINITY, lo = INFINITY, hi = -INFINITY;
   for (const LineSeries& s : chart.series) {
     for (size_t k = 0; k < PointCount(s); ++k) {
       if (!Drawable(chart, s, k)) continue;
+      const double y = l.log_y ? std::log10(s.y[k]) : s.y[k];
       x_lo = std::min(x_lo, s.x[k]);
       x_hi = std::max(x_hi, s.x[k]);
-      lo = std::min(lo, s.y[k]);
-      hi = std::max(hi, s.y[k]);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
     }
   }
   if (x_lo > x_hi) {  // nothing to draw
     x_lo = 10.0;
     x_hi = 1000.0;
     lo = 0.0;
-    hi = 10.0;
+    hi = l.log_y ? 1.0 : 10.0;
   }
   l.x_lo = l.log_x ? std::log10(x_lo) : x_lo;
   l.x_hi = l.log_x ? std::log10(x_hi) : x_hi;
@@ -259,12 +266,18 @@ LineLayout MakeLineLayout(const LineChart& chart) {
     l.x_lo -= 0.5;
     l.x_hi += 0.5;
   }
-  // The smallest 1-2-5 step from min_y_step up that needs at most 10 intervals.
-  l.y_step = NiceStep(chart.min_y_step);
-  while (std::ceil(hi / l.y_step) - std::floor(lo / l.y_step) > 10.0)
-    l.y_step = NiceStep(l.y_step * 1.5);
-  l.y_lo = l.y_step * std::floor(lo / l.y_step);
-  l.y_hi = std::max(l.y_step * std::ceil(hi / l.y_step), l.y_lo + l.y_step);
+  if (l.log_y) {  // whole decades, at least one
+    l.y_step = 1.0;
+    l.y_lo = std::floor(lo);
+    l.y_hi = std::max(std::ceil(hi), l.y_lo + 1.0);
+  } else {
+    // The smallest 1-2-5 step from min_y_step up that needs at most 10 intervals.
+    l.y_step = NiceStep(chart.min_y_step);
+    while (std::ceil(hi / l.y_step) - std::floor(lo / l.y_step) > 10.0)
+      l.y_step = NiceStep(l.y_step * 1.5);
+    l.y_lo = l.y_step * std::floor(lo / l.y_step);
+    l.y_hi = std::max(l.y_step * std::ceil(hi / l.y_step), l.y_lo + l.y_step);
+  }
 
   size_t legend_chars = 0;
   for (const LineSeries& s : chart.series) legend_chars = std::max(legend_chars, s.name.size());
@@ -276,6 +289,21 @@ LineLayout MakeLineLayout(const LineChart& chart) {
   l.width = std::ceil(l.left + l.plot_width + 24.0 + legend_width + 16.0);
   l.height = std::ceil(l.Bottom() + 24.0 + 28.0 + 16.0 * SplitLines(chart.footnote).size() + 12.0);
   return l;
+}
+
+// The y axis' ticks as values: every step of the linear range, or (log_y) 1 × 10ᵏ per decade
+// and 2, 5 × 10ᵏ as well over at most two decades.
+std::vector<double> YTicks(const LineLayout& l) {
+  if (!l.log_y) return Ticks(l.y_lo, l.y_hi, l.y_step);
+  std::vector<double> ticks;
+  const bool fine = l.y_hi - l.y_lo <= 2.0;
+  for (int e = static_cast<int>(l.y_lo); e <= static_cast<int>(l.y_hi); ++e) {
+    for (const double m : {1.0, 2.0, 5.0}) {
+      if (m > 1.0 && (!fine || e == static_cast<int>(l.y_hi))) continue;
+      ticks.push_back(m * std::pow(10.0, e));
+    }
+  }
+  return ticks;
 }
 
 // The x ticks with their labels: 1-2-5 × 10ᵏ within the range of a log axis (a little slack for
@@ -303,7 +331,7 @@ std::vector<std::pair<double, std::string>> XTicks(const LineLayout& l) {
 
 void AppendLineAxes(const LineChart& chart, const LineLayout& l, Out out) {
   const std::vector<std::pair<double, std::string>> ticks = XTicks(l);
-  const std::vector<double> y_ticks = Ticks(l.y_lo, l.y_hi, l.y_step);
+  const std::vector<double> y_ticks = YTicks(l);
   fmt::format_to(out, "<g class=\"grid\" stroke-width=\"1\">\n");
   for (const auto& [t, label] : ticks) {
     const bool decade = l.log_x && std::abs(std::log10(t) - std::round(std::log10(t))) < 1e-9;
@@ -322,7 +350,7 @@ void AppendLineAxes(const LineChart& chart, const LineLayout& l, Out out) {
       out, "</g>\n<g class=\"y-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"end\">\n");
   for (const double v : y_ticks) {
     fmt::format_to(out, "<text x=\"{:.1f}\" y=\"{:.1f}\" dy=\"0.35em\">{}</text>\n", l.left - 8.0,
-                   l.Y(v), TickLabel(v, l.y_step));
+                   l.Y(v), l.log_y ? fmt::format("{:g}", v) : TickLabel(v, l.y_step));
   }
   fmt::format_to(
       out, "</g>\n<g class=\"x-ticks\" font-size=\"12\" fill=\"#444\" text-anchor=\"middle\">\n");
@@ -365,6 +393,15 @@ void AppendLines(const LineChart& chart, const LineLayout& l, Out out) {
     if (d.empty()) continue;
     fmt::format_to(out, "<path class=\"series\" stroke=\"{}\" d=\"{}\"><title>{}</title></path>\n",
                    XmlEscape(LineColor(series, s)), d, XmlEscape(series.name));
+    if (!chart.markers) continue;
+    for (size_t k = 0; k < PointCount(series); ++k) {
+      if (!Drawable(chart, series, k)) continue;
+      fmt::format_to(out,
+                     "<circle class=\"marker\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\" "
+                     "stroke=\"none\"><title>{:g}, {:g}</title></circle>\n",
+                     l.X(series.x[k]), l.Y(series.y[k]), XmlEscape(LineColor(series, s)),
+                     series.x[k], series.y[k]);
+    }
   }
   fmt::format_to(out, "</g>\n");
 }

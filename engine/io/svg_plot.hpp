@@ -52,7 +52,7 @@ std::string BandChartSvg(const BandChart& chart);
 struct LineSeries {
   std::string name;       // legend text ("point mobility, crown")
   std::vector<double> x;  // > 0 on the log axis
-  std::vector<double> y;  // in the unit of the chart's y_label (dB, N, …)
+  std::vector<double> y;  // in the unit of the chart's y_label (dB, N, …); > 0 on a log_y chart
   std::string color;      // any SVG colour; empty picks from the bar charts' palette
 };
 
@@ -69,18 +69,22 @@ struct LineChart {
   // variation may be a fraction of its unit (a lateral force of a few tenths of a newton) needs a
   // smaller one, and its labels then get the decimals the step needs.
   double min_y_step = 1.0;
+  // A logarithmic y axis too (log–log: errors against resolution); points with y ≤ 0 are gaps.
+  bool log_y = false;
+  bool markers = false;  // a dot at every drawn point (sparse data: convergence studies)
 };
 
 // The chart as SVG text. The x axis spans the drawn points' x range exactly: logarithmic, with
 // labelled ticks and gridlines at 1, 2 and 5 × 10ᵏ (decades drawn darker), or linear, with ticks
 // at the multiples of the smallest 1-2-5 step that gives at most 10 intervals. The y axis is
 // linear over a range rounded outward to a tick step of 1, 2 or 5 × 10ᵏ, at least min_y_step
-// (the smallest that gives at most 10 intervals). One <path> polyline per series, a legend on the
-// right, the title above, the axis labels and the footnote below. All text is XML-escaped;
-// numbers have fixed precision, so equal charts give byte-identical files. With no drawable point
-// the axes are 10…1000 and 0…10. A single x gets half a decade (log) or half a unit (linear)
-// either side. Throws std::invalid_argument (a programming error) if min_y_step is not positive
-// and finite.
+// (the smallest that gives at most 10 intervals); with log_y it spans the drawn points' y rounded
+// outward to whole decades, ticks at 1 × 10ᵏ (and 2, 5 × 10ᵏ when it spans at most two decades).
+// One <path> polyline per series (and a dot per point with markers), a legend on the right, the
+// title above, the axis labels and the footnote below. All text is XML-escaped; numbers have
+// fixed precision, so equal charts give byte-identical files. With no drawable point the axes
+// are 10…1000 and 0…10. A single x gets half a decade (log) or half a unit (linear) either side.
+// Throws std::invalid_argument (a programming error) if min_y_step is not positive and finite.
 std::string LineChartSvg(const LineChart& chart);
 
 }  // namespace tpn::io
