@@ -4,6 +4,7 @@ tpn_add_gtest(NAME unit_io
     csv_record_test.cpp
     wav_record_test.cpp
     atomic_file_test.cpp
+    archive_test.cpp
     csv_writer_test.cpp
     csv_table_test.cpp
     svg_plot_test.cpp
