@@ -9,6 +9,7 @@ tpn_add_module(NAME acoustics
     microphones.cpp
     option_checks.cpp
     probes.cpp
+    recorder_archive.cpp
     spectrum.cpp
     spl_map.cpp
     weighting.cpp

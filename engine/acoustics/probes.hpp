@@ -17,6 +17,11 @@
 #include "acoustics/analysis.hpp"
 #include "acoustics/microphones.hpp"
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::acoustics {
 
 struct ProbeRecorderOptions {
@@ -63,6 +68,12 @@ class ProbeRecorder {
   // Solver steps seen so far and the largest one (0 before the second Record).
   [[nodiscard]] long StepCount() const { return steps_; }
   [[nodiscard]] double LargestStep_s() const { return largest_step_s_; }
+
+  // Checkpoints (recorder_archive.cpp): the samples so far and the last step's pressures and
+  // time, from which the next Record() interpolates. Load() needs a recorder of the same probes
+  // (names and count) and sample rate; it throws core::InputError naming the key otherwise.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
 
  private:
   std::vector<Probe> probes_;

@@ -17,6 +17,11 @@
 
 #include "acoustics/microphones.hpp"
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::acoustics {
 
 struct SplMapOptions {
@@ -88,6 +93,11 @@ class SplMap {
   // Eq 4.23: 10·log10(mean square / (2e-5 Pa)²); NaN inside the tire or with nothing
   // accumulated, −∞ where the pressure did not fluctuate.
   [[nodiscard]] std::vector<double> SplDb() const;
+
+  // Checkpoints (recorder_archive.cpp): the running mean and sum of squares per point and the
+  // accumulated time. Load() needs a map of the same points; core::InputError otherwise.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
 
  private:
   SplMapOptions options_;

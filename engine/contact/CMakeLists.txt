@@ -7,5 +7,5 @@ tpn_add_module(NAME contact
     patch.cpp
     footprint.cpp
     rolling.cpp
-  DEPS tpn::structure tpn::pavement tpn::tire tpn::core Eigen3::Eigen TBB::tbb
+  DEPS tpn::structure tpn::pavement tpn::tire tpn::core tpn::io Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/timing.hpp"
+#include "io/archive.hpp"
 #include "structure/shell_model.hpp"
 
 namespace tpn::contact {
@@ -45,6 +46,98 @@ void ThrowIfInvalid(const RollingSetup& setup, const RollingOptions& options,
         "mesh.patch_grading", tire.mesh.patch_grading,
         "the patch of a rolling tire moves around it: the mesh must be uniform", "0"));
   }
+}
+
+// Checkpoint pieces of the contact's state (RollingRun::Save / Load).
+void PutHistory(io::ArchiveWriter& out, const std::string& key, const ContactHistory& history) {
+  std::vector<std::int64_t> flags;
+  std::vector<Eigen::Vector3d> anchors;
+  std::vector<double> slips;
+  for (const NodeHistory& h : history) {
+    flags.push_back((h.touching ? 1 : 0) + (h.placed ? 2 : 0));
+    anchors.push_back(h.anchor_m);
+    slips.push_back(h.slip_m);
+  }
+  out.PutInts(key + ".flags", flags);
+  out.PutVectors3(key + ".anchor_m", anchors);
+  out.PutDoubles(key + ".slip_m", slips);
+}
+
+ContactHistory GetHistory(io::ArchiveReader& in, const std::string& key, std::size_t nodes) {
+  const std::vector<std::int64_t> flags = in.GetInts(key + ".flags");
+  if (flags.size() != nodes)
+    in.Fail(key + ".flags", fmt::format("{} contact nodes", flags.size()),
+            fmt::format("the {} of this mesh (or none)", nodes));
+  const std::vector<Eigen::Vector3d> anchors = in.GetVectors3(key + ".anchor_m", nodes);
+  const std::vector<double> slips = in.GetDoubles(key + ".slip_m", nodes);
+  ContactHistory history(nodes);
+  for (std::size_t i = 0; i < nodes; ++i)
+    history[i] = {(flags[i] & 1) != 0, (flags[i] & 2) != 0, anchors[i], slips[i]};
+  return history;
+}
+
+// The resultants as 7 numbers (the two counts are exact in a double).
+void AppendResultants(const ContactResultants& r, std::vector<double>& out) {
+  out.insert(out.end(),
+             {r.force_N.x(), r.force_N.y(), r.force_N.z(), r.moment_z_Nm, r.area_in_contact_m2,
+              static_cast<double>(r.nodes_in_contact), static_cast<double>(r.nodes_slipping)});
+}
+ContactResultants ResultantsAt(const double* v) {
+  ContactResultants r;
+  r.force_N = {v[0], v[1], v[2]};
+  r.moment_z_Nm = v[3];
+  r.area_in_contact_m2 = v[4];
+  r.nodes_in_contact = static_cast<int>(v[5]);
+  r.nodes_slipping = static_cast<int>(v[6]);
+  return r;
+}
+
+// The last evaluation without its tangent (the rolling run asks for none).
+void PutEvaluation(io::ArchiveWriter& out, const ContactEvaluation& ev) {
+  std::vector<std::int64_t> states;
+  std::vector<double> numbers;  // gap, pressure, slip per node
+  std::vector<Eigen::Vector3d> tractions, points;
+  for (const NodeContact& n : ev.nodes) {
+    states.push_back(static_cast<std::int64_t>(n.state));
+    numbers.insert(numbers.end(), {n.gap_m, n.pressure_Pa, n.slip_m});
+    tractions.push_back(n.traction_Pa);
+    points.push_back(n.point_m);
+  }
+  out.PutInts("rolling.last.state", states);
+  out.PutDoubles("rolling.last.gap_pressure_slip", numbers);
+  out.PutVectors3("rolling.last.traction_Pa", tractions);
+  out.PutVectors3("rolling.last.point_m", points);
+  PutHistory(out, "rolling.last.history", ev.history);
+  out.PutVector("rolling.last.force", ev.force);
+  std::vector<double> r;
+  AppendResultants(ev.resultants, r);
+  out.PutDoubles("rolling.last.resultants", r);
+}
+
+ContactEvaluation GetEvaluation(io::ArchiveReader& in, std::size_t nodes, Eigen::Index dofs) {
+  ContactEvaluation ev;
+  const std::vector<std::int64_t> states = in.GetInts("rolling.last.state");
+  if (states.size() != nodes)
+    in.Fail("rolling.last.state", fmt::format("{} contact nodes", states.size()),
+            fmt::format("the {} of this mesh", nodes));
+  const std::vector<double> numbers = in.GetDoubles("rolling.last.gap_pressure_slip", 3 * nodes);
+  const auto tractions = in.GetVectors3("rolling.last.traction_Pa", nodes);
+  const auto points = in.GetVectors3("rolling.last.point_m", nodes);
+  ev.nodes.resize(nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    if (states[i] < 0 || states[i] > 2)
+      in.Fail("rolling.last.state", fmt::format("{}", states[i]), "0, 1 or 2 (open, stick, slip)");
+    ev.nodes[i] = {static_cast<NodeState>(states[i]),
+                   numbers[3 * i],
+                   numbers[3 * i + 1],
+                   tractions[i],
+                   points[i],
+                   numbers[3 * i + 2]};
+  }
+  ev.history = GetHistory(in, "rolling.last.history", nodes);
+  ev.force = in.GetVector("rolling.last.force", dofs);
+  ev.resultants = ResultantsAt(in.GetDoubles("rolling.last.resultants", 7).data());
+  return ev;
 }
 
 }  // namespace
@@ -123,7 +216,8 @@ struct RollingRun::Impl {
   int settle_steps = 0;
   int record_steps = 0;
   int sample_every = 1;
-  int done = 0;  // accepted steps
+  int done = 0;           // accepted steps
+  int done_at_start = 0;  // of this process (a resumed run starts later)
   Clock::time_point last_report = Clock::now();
   Clock::time_point run_start = Clock::now();
   double fz_min = 1e300;
@@ -267,7 +361,7 @@ void RollingRun::Impl::Report() {
   const int total_steps = settle_steps + record_steps;
   if (SecondsSince(last_report) < 2.0 && done != total_steps) return;
   last_report = Clock::now();
-  const double rate = done / std::max(1e-9, SecondsSince(run_start));
+  const double rate = (done - done_at_start) / std::max(1e-9, SecondsSince(run_start));
   Say(
       fmt::format("  {}: t = {:.4f} s of {:.4f} s, {:.0f} steps/s, ETA {:.0f} s, F = ({:.0f}, "
                   "{:.0f}, {:.0f}) N, ω = {:.3f} rad/s",
@@ -406,6 +500,92 @@ RollingResult RollingRun::Finish() {
   result.dynamics = m.integrator->Summary();
   result.total_s = SecondsSince(m.start);
   return std::move(result);
+}
+
+void RollingRun::Save(io::ArchiveWriter& out) const {
+  const Impl& m = *impl_;
+  // What stage 1 gave, for Load()'s check of the recomputed footprint.
+  out.PutDouble("rolling.footprint.pavement_height_m",
+                m.result.footprint.footprints.front().pavement_height_m);
+  out.PutDouble("rolling.time_step_s", m.dt);
+  out.PutInts("rolling.steps",
+              std::vector<std::int64_t>{m.settle_steps, m.record_steps, m.sample_every, m.done});
+  m.integrator->Save(out);
+  PutHistory(out, "rolling.history", m.now.history);
+  out.PutDoubles("rolling.heave", std::vector<double>{m.now.height_m, m.now.heave_velocity});
+  PutEvaluation(out, m.now.last);
+  out.PutVectors3("rolling.external_forces_N", m.external_forces_N);
+  std::vector<double> samples;
+  for (const RollingSample& s : m.result.samples) {
+    samples.push_back(s.time_s);
+    AppendResultants(s.contact, samples);
+    samples.insert(samples.end(),
+                   {s.hub_omega_rad_s, s.hub_torque_N_m, s.pavement_height_m, s.energy_balance});
+  }
+  out.PutDoubles("rolling.samples", samples);
+  const RollingResult& r = m.result;
+  out.PutVector3("rolling.force_sum_N", r.mean_force_N);
+  out.PutDoubles("rolling.sums", std::vector<double>{r.settle_s, r.mean_moment_z_Nm, m.omega_sum,
+                                                     m.fz_min, m.fz_max});
+}
+
+void RollingRun::Load(io::ArchiveReader& in) {
+  Impl& m = *impl_;
+  const double height_m = m.result.footprint.footprints.front().pavement_height_m;
+  const double saved_height_m = in.GetDouble("rolling.footprint.pavement_height_m");
+  if (!(std::abs(saved_height_m - height_m) <= 1e-9 * std::max(std::abs(height_m), 1e-3)))
+    in.Fail("rolling.footprint.pavement_height_m", fmt::format("{:.12g} m saved", saved_height_m),
+            fmt::format("the recomputed static footprint's {:.12g} m (the same case and tire)",
+                        height_m));
+  const double dt = in.GetDouble("rolling.time_step_s");
+  if (!(std::abs(dt - m.dt) <= 1e-9 * m.dt))
+    in.Fail("rolling.time_step_s", fmt::format("{:.12g} s saved", dt),
+            fmt::format("the recomputed stable step {:.12g} s", m.dt));
+  const std::vector<std::int64_t> steps = in.GetInts("rolling.steps");
+  if (steps.size() != 4 || steps[0] != m.settle_steps || steps[1] != m.record_steps ||
+      steps[2] != m.sample_every || steps[3] < 1 || steps[3] > m.settle_steps + m.record_steps)
+    in.Fail("rolling.steps", "other settling, recording or sample counts",
+            fmt::format("{} settling and {} recorded steps, sampled every {} (the same run "
+                        "length and run.time_step_s)",
+                        m.settle_steps, m.record_steps, m.sample_every));
+  m.dt = dt;
+  m.result.time_step_s = dt;
+  m.done = static_cast<int>(steps[3]);
+  m.done_at_start = m.done;
+  m.integrator->Load(in);
+  const std::size_t nodes = m.result.footprint.contact.nodes.size();
+  m.now.history = GetHistory(in, "rolling.history", nodes);
+  const std::vector<double> heave = in.GetDoubles("rolling.heave", 2);
+  m.now.height_m = heave[0];
+  m.now.heave_velocity = heave[1];
+  m.now.last = GetEvaluation(in, nodes, m.tire.model.DofCount());
+  m.external_forces_N = in.GetVectors3("rolling.external_forces_N");
+  if (!m.external_forces_N.empty() && m.external_forces_N.size() != m.tire.model.nodes_m.size())
+    in.Fail("rolling.external_forces_N", fmt::format("{} entries", m.external_forces_N.size()),
+            fmt::format("one per model node ({}) or none", m.tire.model.nodes_m.size()));
+  const std::vector<double> samples = in.GetDoubles("rolling.samples");
+  constexpr std::size_t kPerSample = 12;
+  if (samples.size() % kPerSample != 0)
+    in.Fail("rolling.samples", fmt::format("{} numbers", samples.size()),
+            "12 per sample (time, 7 contact resultants, ω, torque, pavement height, balance)");
+  m.result.samples.clear();
+  for (std::size_t k = 0; k < samples.size(); k += kPerSample) {
+    RollingSample s;
+    s.time_s = samples[k];
+    s.contact = ResultantsAt(&samples[k + 1]);
+    s.hub_omega_rad_s = samples[k + 8];
+    s.hub_torque_N_m = samples[k + 9];
+    s.pavement_height_m = samples[k + 10];
+    s.energy_balance = samples[k + 11];
+    m.result.samples.push_back(s);
+  }
+  m.result.mean_force_N = in.GetVector3("rolling.force_sum_N");
+  const std::vector<double> sums = in.GetDoubles("rolling.sums", 5);
+  m.result.settle_s = sums[0];
+  m.result.mean_moment_z_Nm = sums[1];
+  m.omega_sum = sums[2];
+  m.fz_min = sums[3];
+  m.fz_max = sums[4];
 }
 
 RollingResult Roll(const structure::TireStructure& tire, const pavement::Surface& surface,

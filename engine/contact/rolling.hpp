@@ -47,6 +47,11 @@
 #include "structure/explicit_dynamics.hpp"
 #include "structure/tire_structure.hpp"
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::contact {
 
 // The operating point of a rolling run (core::OperatingPoint in SI).
@@ -164,6 +169,17 @@ class RollingRun {
   void Accept();
   // The means, the patch and the summary. The run cannot step after this.
   [[nodiscard]] RollingResult Finish();
+
+  // Checkpoints, after Accept(). Save() writes the dynamic state: the integrator, the contact
+  // history and last evaluation, the pavement's heave, the external loads, the accepted steps,
+  // the samples and their running sums. Stage 1 (the static footprint) is not saved: the
+  // constructor recomputes it (it is deterministic), and Load() refuses, by core::InputError
+  // naming the key, a recomputed footprint whose pavement height or time step differs from the
+  // saved one by more than 1e-9 (relative), or other step counts (another case or options).
+  // Load() then continues from the saved steps; the wall-clock rate of the progress line
+  // counts the steps taken since.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
 
  private:
   struct Impl;

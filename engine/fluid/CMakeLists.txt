@@ -7,7 +7,8 @@ tpn_add_module(NAME fluid
     immersed.cpp
     les.cpp
     solver.cpp
+    solver_archive.cpp
     verification.cpp
     verification_radiation.cpp
-  DEPS tpn::core Eigen3::Eigen TBB::tbb
+  DEPS tpn::core tpn::io Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

@@ -17,6 +17,11 @@
 #include <cstdint>
 #include <vector>
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::fluid {
 
 inline constexpr int kGhost = 4;  // the half-width of the nine-point stencils
@@ -85,6 +90,12 @@ struct Grid {
 };
 
 Grid MakeGrid(Axis x, Axis y, Axis z);
+
+// Checkpoints (solver_archive.cpp): each axis's faces and periodicity; the derived arrays are
+// rebuilt by MakeAxis, bit for bit. LoadGrid throws core::InputError (naming the archive and the
+// key) for faces MakeAxis refuses.
+void SaveGrid(const Grid& grid, io::ArchiveWriter& out);
+Grid LoadGrid(io::ArchiveReader& in);
 
 // The eight cell centres around x (clamped to the padded grid) and their trilinear weights,
 // x fastest: the interpolation of the solver's velocity and of the immersed body's image points.

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "fluid/solver.hpp"
@@ -36,6 +37,12 @@ struct BodySurface {
   std::vector<Eigen::Vector3d> accelerations_m_s2;  // per vertex; empty = zero
   std::vector<std::array<int, 3>> triangles;
 };
+
+// Checkpoints (solver_archive.cpp): a body's arrays under keys "<prefix>.…". LoadBody throws
+// core::InputError (naming the key) for per-vertex arrays of the wrong size or a vertex id out
+// of range.
+void SaveBody(const BodySurface& body, const std::string& prefix, io::ArchiveWriter& out);
+BodySurface LoadBody(const std::string& prefix, io::ArchiveReader& in);
 
 struct ImmersedOptions {
   // Rebuild the classification when a vertex has moved by more than this fraction of the

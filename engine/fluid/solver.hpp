@@ -180,6 +180,16 @@ class Solver {
   // Applies the domain boundaries and the body's ghost fill to q (public for the body and tests).
   void FillGhosts(FlowState& q, double time_s);
 
+  // Checkpoints (solver_archive.cpp): the conservative state on the padded grid and the time.
+  // The grid goes apart (SaveGrid / LoadGrid, grid.hpp) because a solver is built on its grid:
+  //   Solver s(LoadGrid(in), options);  /* attach the body */  s.LoadState(in);
+  // Not saved: what the constructor and the immersed body derive again (sponges, filter
+  // ratios, cell kinds, wall distance), the sources (the caller's), and the backup of the last
+  // good state, which is taken again at the next step (it is only read when a step fails).
+  // LoadState throws core::InputError for a state of another grid size.
+  void SaveState(io::ArchiveWriter& out) const;
+  void LoadState(io::ArchiveReader& in);
+
  private:
   // Runge–Kutta stage `stage` (0 … 4) of a step of dt: fills the ghosts of q_, evaluates the
   // right-hand side row by row and updates dq_ and q_ (through next_, then swapped).

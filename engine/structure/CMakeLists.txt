@@ -5,6 +5,7 @@ tpn_add_module(NAME structure
   SOURCES
     corotational.cpp
     explicit_dynamics.cpp
+    explicit_dynamics_archive.cpp
     damping.cpp
     follower_pressure.cpp
     frequency_response.cpp
@@ -18,5 +19,5 @@ tpn_add_module(NAME structure
     geometric_stiffness.cpp
     stress_resultants.cpp
     tire_structure.cpp
-  DEPS tpn::core tpn::tire Eigen3::Eigen TBB::tbb
+  DEPS tpn::core tpn::io tpn::tire Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt Spectra::Spectra)

@@ -99,6 +99,11 @@
 #include "structure/rigid_tie.hpp"
 #include "structure/shell_model.hpp"
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::structure {
 
 struct ExplicitOptions {
@@ -275,6 +280,17 @@ class ExplicitIntegrator {
   // Total angular momentum about the axle y through the hub (or the origin): Σ m (r × v)_y + I ω_y
   // over the free nodes + I_total ω_hub.
   [[nodiscard]] double AngularMomentumY() const;
+
+  // Checkpoints (explicit_dynamics_archive.cpp): what a step carries to the next — time, step
+  // count, the shell state, velocities and accelerations, the last forces (the work trapezoid's
+  // left end), the energies with their running extremes, the hub, the summary's counts and
+  // timings. Everything else is fixed by the constructor's arguments or scratch. Load() needs an
+  // integrator built as the saved one was (same model, mass, problem and options): it refuses,
+  // by core::InputError naming the key, another node count or a time step differing by more
+  // than 1e-9 relative, then takes the saved Δt and state, so that its steps repeat the saved
+  // run's bit for bit.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
 
  private:
   // Velocities of the initial conditions, forces, accelerations and energies at t = 0.

@@ -14,5 +14,5 @@ tpn_add_gtest(NAME unit_structure
     shell_section_test.cpp
     geometric_stiffness_test.cpp
     tire_structure_test.cpp
-  DEPS tpn::structure tpn::tire tpn::core TBB::tbb
+  DEPS tpn::structure tpn::io tpn::tire tpn::core TBB::tbb
   LABELS unit)

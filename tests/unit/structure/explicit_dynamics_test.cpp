@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/archive.hpp"
 #include "structure/modal.hpp"
 
 namespace tpn::structure {
@@ -470,6 +471,68 @@ TEST(ExplicitDynamics, OneAndTwoThreadsGiveTheSameResult) {
   const Eigen::VectorXd one = run_with(1), two = run_with(2);
   std::printf("1 vs 2 threads: |Δ|/|q| = %.3g\n", (one - two).norm() / one.norm());
   EXPECT_LE((one - two).norm(), 1e-12 * one.norm());
+}
+
+TEST(ExplicitDynamics, SavedAndLoadedIntegratorStepsOnBitForBit) {
+  // A checkpoint after 120 steps loaded into a freshly built integrator: both then take the same
+  // 150 steps to the same bits (state, velocities, energies, hub), with both dampings, follower
+  // pressure and a free hub, so that every term of the step reads restored data.
+  const Ring ring;
+  ExplicitOptions options;
+  options.mass_damping_per_s = 50.0;
+  options.stiffness_damping_s = 1e-7;
+  const LumpedMass mass = LumpMass(ring.model, options);
+  ExplicitProblem problem;
+  problem.hub.mode = HubMode::kFree;
+  problem.hub.tie = ring.tie;
+  problem.pressures = {{0, 1e4}, {5, -2e4}};
+  const CorotationalModel cr = MakeCorotationalModel(ring.model, AssemblyOptions{});
+  const StableStep step = EstimateStableStep(AssembleStiffness(ring.model, AssemblyOptions{}), mass,
+                                             HeldNodes(problem), options);
+  InitialConditions ic = RandomVelocities(ring.model, 1e-2);
+  ic.spin_rad_s = 30.0;
+  ExplicitIntegrator original(cr, mass, problem, options, step.chosen_s, ic);
+  original.Run(120);
+  io::ArchiveWriter out("test integrator");
+  original.Save(out);
+  ExplicitIntegrator resumed(cr, mass, problem, options, step.chosen_s, ic);
+  io::ArchiveReader in(out.Bytes(), "integrator.tpnck", "test integrator");
+  resumed.Load(in);
+  EXPECT_TRUE(in.AtEnd());
+  ASSERT_EQ(resumed.StepCount(), 120);
+  original.Run(150);
+  resumed.Run(150);
+  EXPECT_EQ(resumed.Time(), original.Time());
+  const Eigen::VectorXd a = original.State().AsVector(), b = resumed.State().AsVector();
+  EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
+  for (std::size_t i = 0; i < ring.model.nodes_m.size(); ++i) {
+    EXPECT_EQ(original.Velocities()[i], resumed.Velocities()[i]) << i;
+    EXPECT_EQ(original.Accelerations()[i], resumed.Accelerations()[i]) << i;
+  }
+  EXPECT_EQ(original.Energies().damping_J, resumed.Energies().damping_J);
+  EXPECT_EQ(original.Energies().balance_error, resumed.Energies().balance_error);
+  EXPECT_EQ(original.Hub().angle_rad, resumed.Hub().angle_rad);
+  EXPECT_EQ(original.Hub().angular_velocity_rad_s, resumed.Hub().angular_velocity_rad_s);
+  EXPECT_GT(original.Energies().damping_J, 0.0);  // the damping terms did act
+
+  // Another model (the strip's 14 nodes) refuses the ring's checkpoint, naming the key.
+  const Strip strip;
+  const LumpedMass strip_mass = LumpMass(strip.model, ExplicitOptions{});
+  ExplicitProblem held;
+  held.fixed_nodes = strip.clamped;
+  const CorotationalModel strip_cr = MakeCorotationalModel(strip.model, AssemblyOptions{});
+  InitialConditions rest;
+  rest.state = ShellState::AtRest(static_cast<int>(strip.model.nodes_m.size()));
+  ExplicitIntegrator other(strip_cr, strip_mass, held, ExplicitOptions{}, 1e-7, rest);
+  io::ArchiveReader again(out.Bytes(), "integrator.tpnck", "test integrator");
+  try {
+    other.Load(again);
+    ADD_FAILURE() << "a checkpoint of another model was loaded";
+  } catch (const core::InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("integrator.nodes"), std::string::npos) << message;
+    EXPECT_NE(message.find("integrator.tpnck"), std::string::npos) << message;
+  }
 }
 
 TEST(ExplicitDynamics, AFaultNamesTheStepAndKeepsTheLastGoodState) {
