@@ -9,8 +9,9 @@ tpn_add_module(NAME fsi
     air_run.cpp
     rolling_surface.cpp
     coupled_run.cpp
+    checkpoint.cpp
     coupling.cpp
     verification_piston.cpp
   DEPS tpn::graph tpn::fluid tpn::remesh tpn::acoustics tpn::contact tpn::structure tpn::pavement tpn::tire
-       tpn::core Eigen3::Eigen TBB::tbb
+       tpn::io tpn::core Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

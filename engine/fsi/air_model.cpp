@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/timing.hpp"
+#include "io/archive.hpp"
 #include "pavement/motion.hpp"
 
 namespace tpn::fsi {
@@ -266,6 +267,116 @@ void AirModel::Finish() {
   result_.ghost_cells = immersed_->statistics().ghost_cells;
   result_.min_spacing_m = solver_->grid().MinSpacing_m();
   result_.mean_step_s = solver_->Time_s() / std::max(result_.steps, 1);
+}
+
+void AirModel::Save(io::ArchiveWriter& out) const {
+  fluid::SaveGrid(solver_->grid(), out);
+  solver_->SaveState(out);
+  out.PutDoubles("air_model.schedule",
+                 std::vector<double>{dt_, next_regrid_s_, next_snapshot_s_, air_s_, last_report_s_,
+                                     result_.body_build_s});
+  out.PutInts("air_model.steps", std::vector<std::int64_t>{steps_since_dt_, result_.steps});
+  std::vector<double> regrids;
+  std::vector<std::int64_t> regrid_counts;
+  std::string messages;
+  for (const RegridReport& r : result_.regrids) {
+    regrids.insert(regrids.end(), {r.time_s, r.h_ep_m, r.seconds});
+    regrid_counts.insert(regrid_counts.end(),
+                         {r.cells_before, r.cells_after, r.iterations, r.converged ? 1 : 0});
+    messages += r.message + '\n';
+  }
+  out.PutDoubles("air_model.regrids", regrids);
+  out.PutInts("air_model.regrid_counts", regrid_counts);
+  out.PutString("air_model.regrid_messages", messages);
+  std::vector<double> force_times;
+  std::vector<Eigen::Vector3d> forces;
+  for (const AirForceSample& f : result_.forces) {
+    force_times.push_back(f.time_s);
+    forces.push_back(f.force_N);
+  }
+  out.PutDoubles("air_model.force_times_s", force_times);
+  out.PutVectors3("air_model.forces_N", forces);
+  out.PutInt("air_model.snapshots", static_cast<std::int64_t>(result_.snapshots.size()));
+  for (const AirSnapshot& snap : result_.snapshots) {
+    out.PutDouble("snapshot.time_s", snap.time_s);
+    for (const auto& c : snap.centres_m) out.PutDoubles("snapshot.centres_m", c);
+    out.PutDoubles("snapshot.pressure_Pa", snap.pressure_Pa);
+    out.PutVectors3("snapshot.velocity_m_s", snap.velocity_m_s);
+    out.PutInts("snapshot.kind", std::vector<std::int64_t>(snap.kind.begin(), snap.kind.end()));
+  }
+  result_.recorder->Save(out);
+  out.PutBool("air_model.spl_map", result_.spl_map.has_value());
+  if (result_.spl_map) result_.spl_map->Save(out);
+}
+
+void AirModel::Load(io::ArchiveReader& in) {
+  fluid::Grid grid = fluid::LoadGrid(in);
+  immersed_.reset();  // it refers to the solver it is attached to
+  solver_ = std::make_unique<fluid::Solver>(std::move(grid), solver_options_);
+  immersed_ = std::make_unique<fluid::ImmersedBody>(*solver_, body_);
+  solver_->LoadState(in);
+  const std::vector<double> schedule = in.GetDoubles("air_model.schedule", 6);
+  dt_ = schedule[0];
+  next_regrid_s_ = schedule[1];
+  next_snapshot_s_ = schedule[2];
+  air_s_ = schedule[3];
+  last_report_s_ = schedule[4];
+  result_.body_build_s = schedule[5];
+  const std::vector<std::int64_t> steps = in.GetInts("air_model.steps");
+  if (steps.size() != 2) in.Fail("air_model.steps", "not 2 counts", "2");
+  steps_since_dt_ = static_cast<int>(steps[0]);
+  result_.steps = static_cast<int>(steps[1]);
+  const std::vector<double> regrids = in.GetDoubles("air_model.regrids");
+  const std::size_t count = regrids.size() / 3;
+  const std::vector<std::int64_t> counts = in.GetInts("air_model.regrid_counts");
+  const std::string messages = in.GetString("air_model.regrid_messages");
+  if (regrids.size() != 3 * count || counts.size() != 4 * count)
+    in.Fail("air_model.regrid_counts", "arrays of different regrid counts", "one entry per regrid");
+  result_.regrids.clear();
+  std::size_t from = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    RegridReport r;
+    r.time_s = regrids[3 * k];
+    r.h_ep_m = regrids[3 * k + 1];
+    r.seconds = regrids[3 * k + 2];
+    r.cells_before = counts[4 * k];
+    r.cells_after = counts[4 * k + 1];
+    r.iterations = static_cast<int>(counts[4 * k + 2]);
+    r.converged = counts[4 * k + 3] != 0;
+    const std::size_t end = std::min(messages.find('\n', from), messages.size());
+    r.message = messages.substr(from, end - from);
+    from = end + 1;
+    result_.regrids.push_back(r);
+  }
+  const std::vector<double> force_times = in.GetDoubles("air_model.force_times_s");
+  const std::vector<Eigen::Vector3d> forces =
+      in.GetVectors3("air_model.forces_N", force_times.size());
+  result_.forces.clear();
+  for (std::size_t k = 0; k < forces.size(); ++k)
+    result_.forces.push_back({force_times[k], forces[k]});
+  const std::int64_t snapshots = in.GetInt("air_model.snapshots");
+  if (snapshots < 0 || snapshots > 100000)
+    in.Fail("air_model.snapshots", fmt::format("{}", snapshots), "0 to 100000");
+  result_.snapshots.clear();
+  for (std::int64_t k = 0; k < snapshots; ++k) {
+    AirSnapshot snap;
+    snap.time_s = in.GetDouble("snapshot.time_s");
+    for (auto& c : snap.centres_m) c = in.GetDoubles("snapshot.centres_m");
+    snap.pressure_Pa = in.GetDoubles("snapshot.pressure_Pa");
+    snap.velocity_m_s = in.GetVectors3("snapshot.velocity_m_s", snap.pressure_Pa.size());
+    const std::vector<std::int64_t> kind = in.GetInts("snapshot.kind");
+    snap.kind.assign(kind.begin(), kind.end());
+    result_.snapshots.push_back(std::move(snap));
+  }
+  result_.recorder->Load(in);
+  if (in.GetBool("air_model.spl_map") != result_.spl_map.has_value())
+    in.Fail(
+        "air_model.spl_map", "saved with the other output.spl_map",
+        fmt::format("a checkpoint of a run with output.spl_map = {}", result_.spl_map.has_value()));
+  if (result_.spl_map) result_.spl_map->Load(in);
+  pending_.clear();
+  pending_forces_.clear();
+  marked_.valid = false;
 }
 
 }  // namespace tpn::fsi

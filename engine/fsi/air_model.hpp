@@ -65,6 +65,16 @@ class AirModel {
   // The run's statistics into the result (cells, steps, timings).
   void Finish();
 
+  // Checkpoints, between structure steps (nothing pending): the grid and the air's state, the
+  // stable-step and schedule counters (next regrid, next snapshot), the steps, and what the
+  // result has gathered (regrid reports, force samples, snapshots, the microphones' and the
+  // map's records, the timings). The body is not saved: the coupled run hands the air its
+  // surface (UpdateBody) before every step, and its shape is the RollingSurface's. Load()
+  // builds the solver on the saved grid and the immersed body on the current body, then
+  // restores the state; core::InputError (naming the archive and key) if it does not fit.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
+
  private:
   // The microphones' (and the map's) pressures after one step.
   struct Sample {

@@ -12,9 +12,11 @@
 #include "core/error.hpp"
 #include "core/timing.hpp"
 #include "fsi/air_model.hpp"
+#include "fsi/checkpoint.hpp"
 #include "fsi/rolling_surface.hpp"
 #include "fsi/tire_body.hpp"
 #include "graph/step_graph.hpp"
+#include "io/archive.hpp"
 #include "pavement/surface.hpp"
 #include "structure/tire_structure.hpp"
 
@@ -31,6 +33,48 @@ double PatchHalfLength_m(const fluid::BodySurface& body) {
   for (const auto& v : body.vertices_m)
     if (v.z() < z_min + 1e-3) half = std::max(half, std::abs(v.x()));
   return half;
+}
+
+// The options that shape the run, as the checkpoint records them (a resumed run must be asked
+// for the same). Doubles at 17 digits: the text compares equal only for the same values.
+std::string RunOptionsText(const CoupledRunOptions& o, const contact::RollingOptions& ro,
+                           const core::Case& c) {
+  const CouplingOptions& k = o.coupling;
+  return fmt::format(
+      "coupling = {}; fsi_max_iterations = {}; fsi_stress_tolerance = {:.17g}; "
+      "fsi_displacement_tolerance = {:.17g}; acceleration = {}; initial_relaxation = {:.17g}; "
+      "reuse_steps = {}; continue_unconverged = {}; settle_revolutions = {:.17g}; "
+      "revolutions = {:.17g}; snapshots = {}; preset = {}; fmax_Hz = {:.17g}; spl_map = {}",
+      o.mode == CouplingMode::kTwoWay ? "two-way" : "one-way", k.max_iterations, k.stress_tolerance,
+      k.displacement_tolerance, static_cast<int>(k.acceleration), k.initial_relaxation,
+      k.reuse_steps, o.continue_unconverged, ro.settle_revolutions, ro.revolutions, o.snapshots,
+      static_cast<int>(c.mesh.preset), c.run.fmax_Hz, c.output.spl_map);
+}
+
+// What a checkpoint holds besides its header, in the order written (fsi/checkpoint.hpp).
+struct CheckpointParts {
+  double axle_height_m = 0;
+  double t0_s = 0;
+  int air_steps_per_structure_step = 0;
+  const RollingSurface* surface = nullptr;  // the slot of the last structure step
+  double surface_time_s = 0;
+  const contact::RollingRun* rolling = nullptr;
+  const AirModel* air = nullptr;
+  const InterfaceCoupling* coupler = nullptr;  // two-way
+};
+
+void WriteCheckpoint(const std::filesystem::path& file, const CheckpointHeader& header,
+                     const CheckpointParts& p) {
+  io::ArchiveWriter out{std::string(kCheckpointKind)};
+  PutCheckpointHeader(out, header);
+  out.PutDoubles("run.frame", std::vector<double>{p.axle_height_m, p.t0_s, p.surface_time_s});
+  out.PutInt("run.air_steps_per_structure_step", p.air_steps_per_structure_step);
+  p.surface->Save(out);
+  p.rolling->Save(out);
+  p.air->Save(out);
+  out.PutBool("run.two_way", p.coupler != nullptr);
+  if (p.coupler != nullptr) p.coupler->Save(out);
+  out.WriteTo(file);
 }
 
 }  // namespace
@@ -58,20 +102,39 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     info.problem = "coupling options: " + why;
     throw core::InputError(info);
   }
+  if (options.checkpoint_every_steps < 0 ||
+      (options.checkpoint_every_steps > 0 && options.checkpoint_dir.empty()))
+    throw core::InputError(core::ValueError(
+        "checkpoint_every_steps", static_cast<double>(options.checkpoint_every_steps),
+        "needs a checkpoint folder and a count ≥ 0", "0 (none), or N > 0 with checkpoint_dir"));
   const bool two_way = options.mode == CouplingMode::kTwoWay;
   CoupledRunResult result;
   result.mode = options.mode;
-  const structure::TireStructure tire = structure::BuildTireStructure(c);
-  result.circumferential_divisions = tire.mesh.circumferential_divisions;
-  const int model_nodes = static_cast<int>(tire.model.nodes_m.size());
-  const pavement::Surface surface =
-      pavement::SurfaceFromCase(c.pavement, c.source_file.parent_path());
   contact::RollingOptions ro;
   ro.footprint.contact.friction = c.operating.friction;
   ro.settle_revolutions =
       options.settle_revolutions >= 0 ? options.settle_revolutions : c.run.settle_revolutions;
   ro.revolutions = options.revolutions >= 0 ? options.revolutions : c.run.revolutions;
   ro.sample_interval_s = c.run.time_step_s;
+  // The checkpoint's header, and the checkpoint to resume from, checked before any work.
+  CheckpointHeader header =
+      MakeCheckpointHeader(c, RunOptionsText(options, ro, c), options.checkpoint_labels);
+  std::optional<io::ArchiveReader> resume;
+  int first_step = 2;  // the first step fired by the graph (the first is taken below)
+  if (!options.resume_from.empty()) {
+    resume.emplace(options.resume_from, kCheckpointKind);
+    const CheckpointHeader saved = GetCheckpointHeader(*resume);
+    CheckCheckpointMatches(saved, header, *resume);
+    first_step = saved.step + 1;
+    say(fmt::format("resuming from {}: step {} of {}, t = {:.6f} s simulated{}",
+                    options.resume_from.string(), saved.step, saved.total_steps, saved.time_s,
+                    saved.after_failure ? " (the last converged step before a failure)" : ""));
+  }
+  const structure::TireStructure tire = structure::BuildTireStructure(c);
+  result.circumferential_divisions = tire.mesh.circumferential_divisions;
+  const int model_nodes = static_cast<int>(tire.model.nodes_m.size());
+  const pavement::Surface surface =
+      pavement::SurfaceFromCase(c.pavement, c.source_file.parent_path());
   const contact::RollingSetup setup = contact::SetupFromCase(c.operating);
   const double revolution_s = 2.0 * std::numbers::pi *
                               c.tire_spec.geometry.effective_rolling_radius_m /
@@ -85,14 +148,26 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   contact::RollingRun rolling(tire, surface, setup, ro, progress);
   const structure::ExplicitIntegrator& in = rolling.Integrator();
 
-  // The first step of rolling: the loaded shape the air keeps, and the air itself.
-  rolling.Step();
-  const double t0 = in.Time() - in.TimeStep();
-  const double axle_height = -rolling.Frame().pavement_height_m;
-  // Two buffers of the surface: one-way, the structure fills one while the air reads the other.
+  // The first step of rolling: the loaded shape the air keeps, and the air itself. Two buffers
+  // of the surface: one-way, the structure fills one while the air reads the other.
   std::array<std::optional<RollingSurface>, 2> slots;
   std::array<double, 2> slot_time_s{};
-  slots[0].emplace(tire.mesh, in.State(), axle_height, in.Hub().angle_rad);
+  double t0 = 0.0;
+  double axle_height = 0.0;
+  if (resume) {
+    const std::vector<double> frame = resume->GetDoubles("run.frame", 3);
+    axle_height = frame[0];
+    t0 = frame[1];
+    slot_time_s = {frame[2], frame[2]};
+    result.air_steps_per_structure_step = resume->GetInt32("run.air_steps_per_structure_step");
+    slots[0].emplace(RollingSurface::Load(tire.mesh, *resume));
+    rolling.Load(*resume);
+  } else {
+    rolling.Step();
+    t0 = in.Time() - in.TimeStep();
+    axle_height = -rolling.Frame().pavement_height_m;
+    slots[0].emplace(tire.mesh, in.State(), axle_height, in.Hub().angle_rad);
+  }
   slots[1].emplace(*slots[0]);
   const auto sample = [&](int slot) {
     slots[static_cast<std::size_t>(slot)]->Sample(in.State(), in.Velocities(),
@@ -115,7 +190,6 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
                                      TireEnvelopeOf(body, axle_height, PatchHalfLength_m(body)),
                                      schedule, progress, result.air);
   }
-  sample(0);
   const auto air_to = [&](int slot, bool marked) {
     const auto s = static_cast<std::size_t>(slot);
     if (marked) air->Rewind();
@@ -125,15 +199,50 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     result.air_steps_per_structure_step =
         std::max(result.air_steps_per_structure_step, result.air.steps - before);
   };
-  air_to(0, false);
-  air->CommitSamples();
-  air->RegridIfDue();
-  rolling.Accept();
+  InterfaceCoupling coupler(options.coupling);
+  if (resume) {
+    air->Load(*resume);
+    if (resume->GetBool("run.two_way") != two_way)
+      resume->Fail("run.two_way", "saved with the other coupling", "the same run.coupling");
+    if (two_way) coupler.Load(*resume);
+    if (!resume->AtEnd())
+      resume->Fail("", "has values after the last one this tpn reads", "a checkpoint of this tpn");
+    resume.reset();
+  } else {
+    sample(0);
+    air_to(0, false);
+    air->CommitSamples();
+    air->RegridIfDue();
+    rolling.Accept();
+  }
 
   // The remaining steps, each a firing of the step graph.
   const int total_steps = rolling.TotalSteps();
-  int step = 1;  // the structure's step being taken
-  InterfaceCoupling coupler(options.coupling);
+  int step = first_step;  // the structure's step being taken
+  const auto checkpoint = [&](int done, bool after_failure) {
+    const auto begin = core::Clock::now();
+    header.step = done;
+    header.total_steps = total_steps;
+    header.time_s = in.Time();
+    header.after_failure = after_failure;
+    // One-way the slot of the last step holds its sample; two-way there is one slot.
+    const int slot = two_way ? 0 : done % 2;
+    CheckpointParts parts;
+    parts.axle_height_m = axle_height;
+    parts.t0_s = t0;
+    parts.air_steps_per_structure_step = result.air_steps_per_structure_step;
+    parts.surface = &*slots[static_cast<std::size_t>(slot)];
+    parts.surface_time_s = slot_time_s[static_cast<std::size_t>(slot)];
+    parts.rolling = &rolling;
+    parts.air = air.get();
+    parts.coupler = two_way ? &coupler : nullptr;
+    const std::filesystem::path file = options.checkpoint_dir / kCheckpointFileName;
+    WriteCheckpoint(file, header, parts);
+    say(fmt::format("checkpoint: step {} of {}, t = {:.6f} s → {} ({:.1f} MB, {:.2f} s)", done,
+                    total_steps, in.Time(), file.string(),
+                    static_cast<double>(std::filesystem::file_size(file)) / 1e6,
+                    core::SecondsSince(begin)));
+  };
   const auto flatten = [](const std::vector<Eigen::Vector3d>& v) {
     Eigen::VectorXd x(3 * static_cast<Eigen::Index>(v.size()));
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -158,6 +267,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     tasks.coupling = [&] {
       // Eq 4.17–4.18 on the interface: d = the vertices' velocities, τ = the air's loads on
       // them. Both solvers start every iteration from their marked states.
+      const CouplingStatistics before = coupler.statistics();
       rolling.Mark();
       air->Mark();
       const double hub_angle_rad = in.Hub().angle_rad;
@@ -186,18 +296,35 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
             "Eq 4.19–4.20)",
             step, t_next_s, report.iterations, report.stress_residual, report.displacement_residual,
             options.coupling.stress_tolerance);
-        if (!options.continue_unconverged)
+        if (!options.continue_unconverged) {
+          std::string kept;
+          if (!options.checkpoint_dir.empty()) {
+            // Back to the last converged step: the marked states, its surface sample, and the
+            // coupler without the failed attempt (checkpoint.hpp).
+            rolling.Rewind();
+            air->Rewind();
+            sample(0);
+            coupler.Forget(before);
+            checkpoint(step - 1, true);
+            kept = fmt::format("; its state is in {}",
+                               (options.checkpoint_dir / kCheckpointFileName).string());
+          }
           throw core::NumericalError(
               what + fmt::format("; the run stops at the last converged step, t = "
-                                 "{:.6f} s (run.on_fsi_failure = \"continue\" goes on)",
-                                 t_next_s - in.TimeStep()));
+                                 "{:.6f} s{} (run.on_fsi_failure = \"continue\" goes on)",
+                                 t_next_s - in.TimeStep(), kept));
+        }
         if (coupler.statistics().not_converged <= 3) say("warning: " + what + "; going on");
       }
     };
   }
   graph::StepGraph graph(two_way ? graph::Pipeline::kTwoWay : graph::Pipeline::kOneWay, tasks);
-  for (step = 2; step <= total_steps; ++step) graph.Fire();
-  result.graph_steps = graph.Fired();
+  const int every = options.checkpoint_every_steps;
+  for (step = first_step; step <= total_steps; ++step) {
+    graph.Fire();
+    if (every > 0 && step % every == 0 && step < total_steps) checkpoint(step, false);
+  }
+  result.graph_steps = (first_step - 2) + graph.Fired();
   if (!two_way) {
     // The air catches up with the last step.
     air_to((total_steps) % 2, false);

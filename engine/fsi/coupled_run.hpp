@@ -21,8 +21,11 @@
 // (air_model.hpp).
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "contact/rolling.hpp"
 #include "core/case.hpp"
@@ -44,6 +47,20 @@ struct CoupledRunOptions {
   double revolutions = -1.0;
   int snapshots = 0;                 // air-field snapshots during the recording
   double progress_interval_s = 2.0;  // wall-clock seconds between progress lines
+
+  // Checkpoints (fsi/checkpoint.hpp). Every checkpoint_every_steps structure steps (0: never)
+  // the run replaces checkpoint_dir/checkpoint.tpnck. With a checkpoint_dir, a two-way step
+  // that does not converge (continue_unconverged unset) writes the last converged step's
+  // checkpoint before the run stops, also when checkpoint_every_steps = 0.
+  int checkpoint_every_steps = 0;
+  std::filesystem::path checkpoint_dir;
+  // Stored verbatim in the checkpoint's header: what the caller needs to rebuild the case and
+  // these options on resume (the CLI keeps its command-line options there).
+  std::vector<std::pair<std::string, std::string>> checkpoint_labels;
+  // A checkpoint to continue from (empty: start at t = 0). The case and the options above
+  // (but for the checkpoint and progress ones) must be the checkpoint's: RunCoupled refuses
+  // others with core::InputError naming the file and the key.
+  std::filesystem::path resume_from;
 };
 
 // The options of a case's [run] keys (coupling, fsi_max_iterations, fsi_tolerance,

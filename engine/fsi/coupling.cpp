@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/archive.hpp"
+
 namespace tpn::fsi {
 
 namespace {
@@ -177,6 +179,45 @@ CouplingStepReport InterfaceCoupling::Step(const FluidSolve& fluid, const Struct
   statistics_.most_iterations = std::max(statistics_.most_iterations, report.iterations);
   if (!report.converged) ++statistics_.not_converged;
   return report;
+}
+
+void InterfaceCoupling::Save(io::ArchiveWriter& out) const {
+  out.PutInts("coupling.statistics",
+              std::vector<std::int64_t>{statistics_.steps, statistics_.iterations,
+                                        statistics_.not_converged, statistics_.most_iterations});
+  out.PutVector("coupling.last_traction", last_traction_);
+  out.PutInt("coupling.secant_steps", static_cast<std::int64_t>(old_residual_differences_.size()));
+  for (std::size_t s = 0; s < old_residual_differences_.size(); ++s) {
+    out.PutMatrix(fmt::format("coupling.residual_differences{}", s), old_residual_differences_[s]);
+    out.PutMatrix(fmt::format("coupling.output_differences{}", s), old_output_differences_[s]);
+  }
+}
+
+void InterfaceCoupling::Load(io::ArchiveReader& in) {
+  const std::vector<std::int64_t> s = in.GetInts("coupling.statistics");
+  if (s.size() != 4)
+    in.Fail("coupling.statistics", "not 4 counts", "steps, iterations, not converged, most");
+  statistics_ = {s[0], s[1], s[2], static_cast<int>(s[3])};
+  last_traction_ = in.GetVector("coupling.last_traction");
+  const std::int64_t steps = in.GetInt("coupling.secant_steps");
+  if (steps < 0 || steps > options_.reuse_steps)
+    in.Fail("coupling.secant_steps", fmt::format("{}", steps),
+            fmt::format("0 to the reuse_steps of the coupling options ({})", options_.reuse_steps));
+  old_residual_differences_.clear();
+  old_output_differences_.clear();
+  for (std::int64_t k = 0; k < steps; ++k) {
+    old_residual_differences_.push_back(
+        in.GetMatrix(fmt::format("coupling.residual_differences{}", k)));
+    old_output_differences_.push_back(
+        in.GetMatrix(fmt::format("coupling.output_differences{}", k)));
+  }
+}
+
+void InterfaceCoupling::Forget(const CouplingStatistics& statistics) {
+  statistics_ = statistics;
+  last_traction_.resize(0);
+  old_residual_differences_.clear();
+  old_output_differences_.clear();
 }
 
 }  // namespace tpn::fsi

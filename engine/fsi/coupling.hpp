@@ -25,6 +25,11 @@
 #include <functional>
 #include <string>
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::fsi {
 
 enum class Acceleration {
@@ -84,6 +89,15 @@ class InterfaceCoupling {
 
   [[nodiscard]] const CouplingStatistics& statistics() const { return statistics_; }
   [[nodiscard]] const CouplingOptions& options() const { return options_; }
+
+  // Checkpoints: the statistics, the previous step's traction (τ⁰ of Eq 4.19) and the IQN-ILS
+  // secant pairs of the earlier steps, so that a resumed run iterates as the uninterrupted one.
+  void Save(io::ArchiveWriter& out) const;
+  void Load(io::ArchiveReader& in);
+  // Forgets the earlier steps (traction and secant pairs) and sets the statistics: the coupler
+  // saved after a failed step, whose attempt must not be remembered (its memory is lost, so a
+  // run resumed from there takes its first iterations without it).
+  void Forget(const CouplingStatistics& statistics);
 
  private:
   CouplingOptions options_;

@@ -1,11 +1,15 @@
 #include "fsi/rolling_surface.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "core/error.hpp"
 #include "fsi/tire_body.hpp"
+#include "io/archive.hpp"
 
 namespace tpn::fsi {
 
@@ -86,6 +90,27 @@ std::vector<Eigen::Vector3d> RollingSurface::NodeLoads(
 
 void RollingSurface::SetVelocities(const std::vector<Eigen::Vector3d>& velocities_m_s) {
   body_.velocities_m_s = velocities_m_s;
+}
+
+RollingSurface::RollingSurface(const tire::ShellMesh& mesh, fluid::BodySurface body,
+                               double start_angle_rad, double direction)
+    : mesh_(mesh),
+      body_(std::move(body)),
+      start_angle_rad_(start_angle_rad),
+      direction_(direction) {}
+
+void RollingSurface::Save(io::ArchiveWriter& out) const {
+  fluid::SaveBody(body_, "surface", out);
+  out.PutDoubles("surface.angles", std::vector<double>{start_angle_rad_, direction_});
+}
+
+RollingSurface RollingSurface::Load(const tire::ShellMesh& mesh, io::ArchiveReader& in) {
+  fluid::BodySurface body = fluid::LoadBody("surface", in);
+  if (body.vertices_m.size() != mesh.nodes_m.size() + 2)  // the mesh nodes and two disc centres
+    in.Fail("surface.vertices_m", fmt::format("{} vertices", body.vertices_m.size()),
+            fmt::format("the {} nodes of this mesh and 2 disc centres", mesh.nodes_m.size()));
+  const std::vector<double> angles = in.GetDoubles("surface.angles", 2);
+  return {mesh, std::move(body), angles[0], angles[1]};
 }
 
 }  // namespace tpn::fsi

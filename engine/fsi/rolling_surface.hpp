@@ -26,6 +26,11 @@
 #include "structure/corotational.hpp"
 #include "tire/mesh.hpp"
 
+namespace tpn::io {
+class ArchiveWriter;
+class ArchiveReader;
+}  // namespace tpn::io
+
 namespace tpn::fsi {
 
 class RollingSurface {
@@ -56,7 +61,15 @@ class RollingSurface {
 
   [[nodiscard]] const fluid::BodySurface& Body() const { return body_; }
 
+  // Checkpoints: the body (the fixed shape, taken from the state at the start of rolling, and
+  // the last sample's motion), the start angle and the direction. Load() gives the surface the
+  // saved run had on the same mesh; core::InputError (naming the key) for another vertex count.
+  void Save(io::ArchiveWriter& out) const;
+  static RollingSurface Load(const tire::ShellMesh& mesh, io::ArchiveReader& in);
+
  private:
+  RollingSurface(const tire::ShellMesh& mesh, fluid::BodySurface body, double start_angle_rad,
+                 double direction);
   // The material under the vertices of station j: stations j0 = ⌊s⌋ mod N and j0 + 1 with
   // weights 1 − f and f, s = j − shift.
   [[nodiscard]] double Shift(double hub_angle_rad) const;
