@@ -3,7 +3,8 @@
 // to steady state, then the recording. Writes under results/<case name>/ (or --out): summary.json,
 // spectra.csv (with the element-passing tones marked as artefacts, DESIGN.md §5 (e)), probes.csv,
 // forces.csv (the pavement on the tire, the hub), air_forces.csv, footprint.csv, spl_map.csv|svg
-// and fields/air.pvd.
+// and fields/air.pvd. `--checkpoint-every N` keeps DIR/checkpoint.tpnck (fsi/checkpoint.hpp) and
+// `tpn run --resume DIR` continues a killed run from it, writing what the whole run would have.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "commands.hpp"
 #include "core/case.hpp"
 #include "fsi/air_run.hpp"
+#include "fsi/checkpoint.hpp"
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "report.hpp"
@@ -38,7 +40,81 @@ struct RunArgs {
   bool spl_map = false;
   int snapshots = 0;
   int threads = 0;
+  int checkpoint_every = -1;  // -1: not given (0 when starting, the checkpoint's when resuming)
+  std::string resume;         // DIR of a checkpoint.tpnck
 };
+
+// The options that shape a run, kept in its checkpoint's labels so that --resume rebuilds the
+// same case and options; the thread count and the checkpoint interval may change on resume.
+std::vector<std::pair<std::string, std::string>> CheckpointLabels(const RunArgs& a) {
+  return {{"tpn_version", kVersion},
+          {"preset", a.preset},
+          {"coupling", a.coupling},
+          {"revolutions", fmt::format("{:.17g}", a.revolutions)},
+          {"settle_revolutions", fmt::format("{:.17g}", a.settle_revolutions)},
+          {"spl_map", a.spl_map ? "true" : "false"},
+          {"snapshots", std::to_string(a.snapshots)},
+          {"checkpoint_every", std::to_string(std::max(a.checkpoint_every, 0))}};
+}
+
+// `tpn run --resume DIR`: the arguments of the run the checkpoint in DIR belongs to. Throws
+// OptionError for run options given with --resume, core::InputError for a missing checkpoint or
+// one of another tpn version.
+RunArgs ResumedArgs(const RunArgs& given) {
+  if (!given.case_file.empty())
+    throw OptionError("CASE", given.case_file, "given with --resume",
+                      "either CASE or --resume DIR (the case is the checkpoint's)");
+  const std::pair<const char*, bool> fixed[] = {
+      {"--preset", !given.preset.empty()},
+      {"--coupling", !given.coupling.empty()},
+      {"--revolutions", given.revolutions != -1},
+      {"--settle-revolutions", given.settle_revolutions != -1},
+      {"--spl-map", given.spl_map},
+      {"--snapshots", given.snapshots != 0},
+      {"--out", !given.out.empty()}};
+  for (const auto& [option, set] : fixed)
+    if (set)
+      throw OptionError(option, "given", "not with --resume",
+                        "--threads and --checkpoint-every only: the resumed run keeps the "
+                        "checkpoint's case, options and folder");
+  const std::filesystem::path file =
+      std::filesystem::path(given.resume) / std::string(fsi::kCheckpointFileName);
+  if (!std::filesystem::is_regular_file(file)) {
+    core::InputErrorInfo info;
+    info.file = file.string();
+    info.key = "--resume";
+    info.value = given.resume;
+    info.problem = "no checkpoint in this folder";
+    info.accepted = "a folder where `tpn run CASE --checkpoint-every N --out DIR` wrote " +
+                    std::string(fsi::kCheckpointFileName);
+    throw core::InputError(info);
+  }
+  const fsi::CheckpointHeader header = fsi::ReadCheckpointHeader(file);
+  if (const std::string version = header.Label("tpn_version"); version != kVersion) {
+    core::InputErrorInfo info;
+    info.file = file.string();
+    info.key = "tpn_version";
+    info.value = version;
+    info.problem = "a checkpoint of another tpn version";
+    info.accepted =
+        fmt::format("a checkpoint written by tpn {} (this one); run the case again", kVersion);
+    throw core::InputError(info);
+  }
+  RunArgs a;
+  a.case_file = header.case_file.string();
+  a.out = given.resume;
+  a.resume = given.resume;
+  a.threads = given.threads;
+  a.preset = header.Label("preset");
+  a.coupling = header.Label("coupling");
+  a.revolutions = std::stod(header.Label("revolutions"));
+  a.settle_revolutions = std::stod(header.Label("settle_revolutions"));
+  a.spl_map = header.Label("spl_map") == "true";
+  a.snapshots = std::stoi(header.Label("snapshots"));
+  a.checkpoint_every = given.checkpoint_every >= 0 ? given.checkpoint_every
+                                                   : std::stoi(header.Label("checkpoint_every"));
+  return a;
+}
 
 // Harmonics of the element-passing tone N ω/2π up to the top of the band.
 std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, double fmax_Hz) {
@@ -54,8 +130,14 @@ std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, do
 // to this, saying so, rather than refusing to run.
 constexpr double kQuickPresetFmax_Hz = 1000.0;
 
-int RunRunCommand(const RunArgs& args) {
+int RunRunCommand(const RunArgs& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (given.resume.empty() && given.case_file.empty())
+    throw OptionError("CASE", "", "missing", "a case file, or --resume DIR");
+  if (given.checkpoint_every < -1 || given.checkpoint_every > 100000000)
+    throw OptionError("--checkpoint-every", std::to_string(given.checkpoint_every), "out of range",
+                      "0 (none) or N > 0 structure steps");
+  const RunArgs args = given.resume.empty() ? given : ResumedArgs(given);
   const auto threads = ThreadLimit(args.threads);
   core::Case c = core::LoadCase(args.case_file);
   ApplyPresetOption(args.preset, c.mesh);
@@ -78,6 +160,10 @@ int RunRunCommand(const RunArgs& args) {
     c.run.coupling = args.coupling == "two-way" ? core::Coupling::kTwoWay : core::Coupling::kOneWay;
   }
   const bool in_air = c.operating.in_air;
+  if (in_air && args.checkpoint_every > 0)
+    throw OptionError("--checkpoint-every", std::to_string(args.checkpoint_every),
+                      "an in-air case (operating.in_air) has no structure steps to checkpoint",
+                      "0, or a case on the road");
   fsi::CoupledRunOptions o = fsi::CoupledRunOptionsFromCase(c);
   const bool two_way = !in_air && o.mode == fsi::CouplingMode::kTwoWay;
   o.revolutions = args.revolutions;
@@ -85,6 +171,11 @@ int RunRunCommand(const RunArgs& args) {
   o.snapshots = args.snapshots;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("results") / c.name
                                                      : std::filesystem::path(args.out);
+  // The folder of the checkpoints, also of the one a failed two-way step leaves.
+  o.checkpoint_every_steps = std::max(args.checkpoint_every, 0);
+  o.checkpoint_dir = out;
+  o.checkpoint_labels = CheckpointLabels(args);
+  if (!args.resume.empty()) o.resume_from = out / std::string(fsi::kCheckpointFileName);
   const auto say = [](const std::string& line) {
     fmt::print("  {}\n", line);
     std::fflush(stdout);
@@ -119,9 +210,9 @@ int RunRunCommand(const RunArgs& args) {
   const fsi::AirRunResult& air = coupled ? coupled->air : in_air_result;
   const auto analyses = AnalyseAir(c, air);
   const int stations = coupled ? coupled->circumferential_divisions : 0;
-  const auto tones = coupled ? ElementPassingTones(stations, coupled->rolling.mean_omega_rad_s,
-                                                   c.run.fmax_Hz)
-                             : std::vector<MarkedTone>{};
+  const auto tones =
+      coupled ? ElementPassingTones(stations, coupled->rolling.mean_omega_rad_s, c.run.fmax_Hz)
+              : std::vector<MarkedTone>{};
 
   io::CreateOutputDirectory(out);
   WriteAirFiles(
@@ -141,7 +232,9 @@ int RunRunCommand(const RunArgs& args) {
                  {"inflation_kPa", c.tire.inflation_Pa * 1e-3},
                  {"friction", c.operating.friction},
                  {"in_air", in_air},
-                 {"coupling", in_air ? "none (in air)" : two_way ? "two-way" : "one-way"},
+                 {"coupling", in_air    ? "none (in air)"
+                              : two_way ? "two-way"
+                                        : "one-way"},
                  {"preset", args.preset.empty() ? "case" : args.preset},
                  {"fmin_Hz", c.run.fmin_Hz},
                  {"fmax_Hz", c.run.fmax_Hz},
@@ -193,15 +286,21 @@ int RunRunCommand(const RunArgs& args) {
                     {"body_builds", air.body_build_s},
                     {"coupled", coupled ? coupled->total_s : 0.0},
                     {"total", total_s}};
+  if (o.checkpoint_every_steps > 0 || !o.resume_from.empty())
+    j["checkpoint"] = {{"every_steps", o.checkpoint_every_steps},
+                       {"resumed", !o.resume_from.empty()}};
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
   WriteRunReport(out);
+  // The run is complete and its outputs written: its checkpoint would only repeat its end.
+  std::filesystem::remove(out / std::string(fsi::kCheckpointFileName));
 
   PrintLevels(air, analyses);
   if (!tones.empty())
-    fmt::print("\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in "
-               "spectra.csv)\n",
-               tones.front().frequency_Hz);
+    fmt::print(
+        "\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in "
+        "spectra.csv)\n",
+        tones.front().frequency_Hz);
   fmt::print(
       "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "
       "{}air_forces.csv{}{}, report.html\nreport: {}\n",
@@ -223,9 +322,10 @@ Runner AddRunCommand(CLI::App& app) {
       "element-passing tones marked), probes.csv, forces.csv, air_forces.csv, footprint.csv,\n"
       "spl_map.csv|svg (--spl-map), fields/air.pvd (--snapshots) and report.html (one page\n"
       "with every plot; `tpn report DIR` remakes it). A case with operating.in_air = true turns\n"
-      "the inflated tire in the air, lifted off the road (§4.7.1: ventilation noise).");
+      "the inflated tire in the air, lifted off the road (§4.7.1: ventilation noise).\n"
+      "--checkpoint-every N keeps a checkpoint; `tpn run --resume DIR` continues a killed run.");
   auto a = std::make_shared<RunArgs>();
-  cmd->add_option("CASE", a->case_file, "Case file (TOML)")->required();
+  cmd->add_option("CASE", a->case_file, "Case file (TOML); not with --resume");
   cmd->add_option("--revolutions", a->revolutions, "Revolutions recorded (default: the case's)");
   cmd->add_option("--settle-revolutions", a->settle_revolutions,
                   "Revolutions before recording (default: the case's)");
@@ -238,6 +338,12 @@ Runner AddRunCommand(CLI::App& app) {
                   "Mesh preset, overriding the case: quick, standard or fine");
   cmd->add_option("--threads", a->threads, "Worker threads (default 0: all cores)");
   cmd->add_option("--out", a->out, "Output folder (default: results/<case name>/)");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every,
+                  "Write OUT/checkpoint.tpnck every N structure steps (default 0: none); removed "
+                  "when the run completes");
+  cmd->add_option("--resume", a->resume,
+                  "Continue the run whose checkpoint.tpnck is in DIR, with its case and options, "
+                  "writing its outputs there");
   return [a]() { return RunRunCommand(*a); };
 }
 
