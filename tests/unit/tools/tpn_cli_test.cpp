@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -336,6 +338,103 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
     ++rows;
   }
   EXPECT_GT(rows, 20);
+}
+
+// level_dB of each row of a spectra.csv (microphone,band_Hz,power_Pa2,level_dB,…), in order.
+std::vector<double> SpectrumLevels(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> levels;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int k = 0; k < 4; ++k) std::getline(ss, cell, ',');
+    levels.push_back(std::stod(cell));
+  }
+  return levels;
+}
+
+TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
+  // The test: the quick case rolled 0.25 + 0.05 revolutions (732 structure steps, one
+  // regrid at step ≈ 306), once straight through and once killed (SIGKILL) as soon as its first
+  // checkpoint, at step 400 (after the regrid: the adapted grid is in it), has appeared, then
+  // resumed. The spectra must agree within 0.1 dB per band; they should agree to the bit.
+  Scratch s("run_resume");
+  const std::string args = "run '" + Source("data/cases/quick_70kmh.toml") +
+                           "' --revolutions 0.05 --settle-revolutions 0.25 --threads 2 --out ";
+  const CommandResult whole = Tpn(args + "whole", s.dir());
+  ASSERT_EQ(whole.status, 0) << whole.err;
+
+  const fs::path killed = s.dir() / "killed";
+  const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " + args + "'" +
+                              killed.string() + "' --checkpoint-every 400 >/dev/null 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int raw = 0;
+  bool exited = false;
+  while (!fs::exists(killed / "checkpoint.tpnck")) {
+    if (waitpid(pid, &raw, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    usleep(2000);
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &raw, 0);
+  }
+  ASSERT_TRUE(WIFSIGNALED(raw)) << "the run ended before its checkpoint appeared";
+  ASSERT_FALSE(fs::exists(killed / "spectra.csv")) << "killed after it had finished";
+
+  const CommandResult resumed = Tpn("run --resume '" + killed.string() + "' --threads 2", s.dir());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming from " + (killed / "checkpoint.tpnck").string() +
+                             ": step 400 of 732"),
+            std::string::npos)
+      << resumed.out;
+  EXPECT_FALSE(fs::exists(killed / "checkpoint.tpnck"));  // removed once the run is complete
+  const std::vector<double> a = SpectrumLevels(s.dir() / "whole/spectra.csv");
+  const std::vector<double> b = SpectrumLevels(killed / "spectra.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 20U);
+  double largest_dB = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    largest_dB = std::max(largest_dB, std::abs(a[k] - b[k]));
+  std::printf("killed at step 400 of 732 and resumed: largest band difference %.3g dB\n",
+              largest_dB);
+  EXPECT_LE(largest_dB, 0.1);
+}
+
+TEST(TpnCli, ResumeRefusesAMissingCheckpointAndRunOptionsWithExitTwo) {
+  Scratch s("run_resume_refusals");
+  fs::create_directories(s.dir() / "empty");
+  const CommandResult none = Tpn("run --resume empty", s.dir());
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("empty/checkpoint.tpnck"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("no checkpoint in this folder"), std::string::npos) << none.err;
+  const CommandResult options = Tpn("run --resume empty --revolutions 0.3", s.dir());
+  EXPECT_EQ(options.status, 2);
+  EXPECT_NE(options.err.find("--revolutions"), std::string::npos) << options.err;
+  const CommandResult both =
+      Tpn("run '" + Source("data/cases/quick_70kmh.toml") + "' --resume empty", s.dir());
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("either CASE or --resume DIR"), std::string::npos) << both.err;
+  s.Write("empty/checkpoint.tpnck", "not a checkpoint");
+  const CommandResult junk = Tpn("run --resume empty", s.dir());
+  EXPECT_EQ(junk.status, 2);
+  EXPECT_NE(junk.err.find("not a tpn archive"), std::string::npos) << junk.err;
+  const CommandResult negative =
+      Tpn("run '" + Source("data/cases/quick_70kmh.toml") + "' --checkpoint-every -2 --out out",
+          s.dir());
+  EXPECT_EQ(negative.status, 2);
+  EXPECT_NE(negative.err.find("--checkpoint-every"), std::string::npos) << negative.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+  EXPECT_EQ(fs::directory_iterator(s.dir() / "empty")->path().filename(), "checkpoint.tpnck");
 }
 
 std::string ReadFile(const fs::path& path) {
