@@ -377,6 +377,10 @@ void AirModel::Load(io::ArchiveReader& in) {
   pending_.clear();
   pending_forces_.clear();
   marked_.valid = false;
+  if (say_)
+    say_(fmt::format("air restored at t = {:.6f} s: {} cells, {} regrids so far, {} steps",
+                     solver_->Time_s(), solver_->grid().CellCount(), result_.regrids.size(),
+                     result_.steps));
 }
 
 }  // namespace tpn::fsi

@@ -43,7 +43,7 @@ struct CheckpointHeader {
   std::filesystem::path case_file;       // absolute
   std::string case_text;                 // the case file's bytes when the run started
   std::uint64_t inputs_fingerprint = 0;  // FNV-1a of the tire file's and texture's bytes
-  std::string run_options;               // "key = value; …" (CheckpointOptionsText)
+  std::string run_options;               // "key = value; …", written by RunCoupled
   std::vector<std::pair<std::string, std::string>> labels;  // the caller's, verbatim
   int step = 0;                                             // structure steps done
   int total_steps = 0;                                      // of the whole run

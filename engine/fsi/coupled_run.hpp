@@ -19,6 +19,9 @@
 // at most its own stable step to reach each structure step (sub-cycling). It records from the
 // end of the settling to the end of the run, and adapts its grid only while settling
 // (air_model.hpp).
+//
+// Checkpoints (fsi/checkpoint.hpp): every N structure steps the run can save what it carries
+// between steps, and a later RunCoupled continues from there to the same bits.
 #pragma once
 
 #include <filesystem>

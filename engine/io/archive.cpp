@@ -166,7 +166,7 @@ void ArchiveWriter::WriteTo(const std::filesystem::path& path) const {
 
 ArchiveReader::ArchiveReader(const std::filesystem::path& path, std::string_view kind)
     : name_(path.string()) {
-  const FileBytes file(path, std::string(kind) + " file (tpn run --checkpoint-every writes one)");
+  const FileBytes file(path, "a " + std::string(kind) + " file");
   bytes_ = std::string(file.view());
   CheckHeader(kind);
 }
