@@ -293,7 +293,8 @@ int RunRunCommand(const RunArgs& given) {
 
   WriteRunReport(out);
   // The run is complete and its outputs written: its checkpoint would only repeat its end.
-  std::filesystem::remove(out / std::string(fsi::kCheckpointFileName));
+  std::error_code ignored;  // a checkpoint left behind costs disk space only
+  std::filesystem::remove(out / std::string(fsi::kCheckpointFileName), ignored);
 
   PrintLevels(air, analyses);
   if (!tones.empty())
