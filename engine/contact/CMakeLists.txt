@@ -9,5 +9,5 @@ tpn_add_module(NAME contact
     footprint.cpp
     rolling.cpp
     verification.cpp
-  DEPS tpn::structure tpn::pavement tpn::tire tpn::core Eigen3::Eigen TBB::tbb
+  DEPS tpn::structure tpn::pavement tpn::tire tpn::core tpn::io Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt)

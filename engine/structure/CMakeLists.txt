@@ -7,6 +7,7 @@ tpn_add_module(NAME structure
     benchmark_mesh.cpp
     corotational.cpp
     explicit_dynamics.cpp
+    explicit_dynamics_archive.cpp
     damping.cpp
     follower_pressure.cpp
     frequency_response.cpp
@@ -22,5 +23,5 @@ tpn_add_module(NAME structure
     tire_structure.cpp
     verification.cpp
     verification_modal.cpp
-  DEPS tpn::core tpn::tire Eigen3::Eigen TBB::tbb
+  DEPS tpn::core tpn::io tpn::tire Eigen3::Eigen TBB::tbb
   PRIVATE_DEPS fmt::fmt Spectra::Spectra)
