@@ -44,11 +44,7 @@ void RollingSurface::Sample(const structure::ShellState& state,
     return Eigen::Vector3d(velocities[k] + angular_velocities[k].cross(offset));
   };
   for (int j = 0; j < N; ++j) {
-    const double s = j - shift;
-    const double lo = std::floor(s);
-    const double f = s - lo;
-    const int j0 = ((static_cast<int>(lo) % N) + N) % N;
-    const int j1 = (j0 + 1) % N;
+    const auto [j0, j1, f] = Material(j, shift);
     for (int m = 0; m < M; ++m) {
       const int a = mesh_.NodeId(j0, m), b = mesh_.NodeId(j1, m);
       const auto v = static_cast<std::size_t>(mesh_.NodeId(j, m));
@@ -58,6 +54,14 @@ void RollingSurface::Sample(const structure::ShellState& state,
     }
   }
   // The disc centres are on the axle: at rest.
+}
+
+RollingSurface::Stations RollingSurface::Material(int j, double shift) const {
+  const int N = mesh_.circumferential_divisions;
+  const double s = j - shift;
+  const double lo = std::floor(s);
+  const int j0 = ((static_cast<int>(lo) % N) + N) % N;
+  return {j0, (j0 + 1) % N, s - lo};
 }
 
 double RollingSurface::Shift(double hub_angle_rad) const {
@@ -74,11 +78,7 @@ std::vector<Eigen::Vector3d> RollingSurface::NodeLoads(
   const int N = mesh_.circumferential_divisions, M = mesh_.meridional_nodes;
   const double shift = Shift(hub_angle_rad);
   for (int j = 0; j < N; ++j) {
-    const double s = j - shift;
-    const double lo = std::floor(s);
-    const double f = s - lo;
-    const int j0 = ((static_cast<int>(lo) % N) + N) % N;
-    const int j1 = (j0 + 1) % N;
+    const auto [j0, j1, f] = Material(j, shift);
     for (int m = 0; m < M; ++m) {
       const Eigen::Vector3d& load = vertex_forces_N[static_cast<std::size_t>(mesh_.NodeId(j, m))];
       loads[static_cast<std::size_t>(mesh_.NodeId(j0, m))] += (1.0 - f) * load;

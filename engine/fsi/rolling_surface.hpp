@@ -70,9 +70,15 @@ class RollingSurface {
  private:
   RollingSurface(const tire::ShellMesh& mesh, fluid::BodySurface body, double start_angle_rad,
                  double direction);
-  // The material under the vertices of station j: stations j0 = ⌊s⌋ mod N and j0 + 1 with
-  // weights 1 − f and f, s = j − shift.
+  // Stations the material has moved since the start (fractional) with the hub at hub_angle_rad.
   [[nodiscard]] double Shift(double hub_angle_rad) const;
+  // The material under the vertices of station j: stations j0 = ⌊s⌋ mod N and j1 = j0 + 1 with
+  // weights 1 − f and f, s = j − shift.
+  struct Stations {
+    int j0 = 0, j1 = 0;
+    double f = 0;
+  };
+  [[nodiscard]] Stations Material(int j, double shift) const;
 
   const tire::ShellMesh& mesh_;
   fluid::BodySurface body_;

@@ -90,8 +90,9 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   // Thesis Fig 4.26: with contact the leading and trailing edges are 27–30 dB louder than the
   // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear.
   const double road = OnRoad(70, 0.7).rear_dBA, air = InAir(70).rear_dBA;
-  fmt::print("contact − in air at 70 km/h, CPX rear: tpn {:+.1f} dB | thesis +27…+30 dB (Fig 4.26)\n",
-             road - air);
+  fmt::print(
+      "contact − in air at 70 km/h, CPX rear: tpn {:+.1f} dB | thesis +27…+30 dB (Fig 4.26)\n",
+      road - air);
   EXPECT_GT(road - air, 10.0);
 }
 
@@ -124,15 +125,17 @@ TEST(NoiseValidation, DISABLED_WithFrictionTheTireIsLouderAheadThanBehind) {
   // is louder by ≈ 2 dB. Both are the element-passing tone's, which the tread radiates as it
   // leaves the patch at the trailing edge; disabled until that artefact is gone.
   const Levels& l = OnRoad(70, 0.7);
-  fmt::print("μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
-             "(Table 5.2)\n",
-             l.front_dBA, l.rear_dBA);
+  fmt::print(
+      "μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
+      "(Table 5.2)\n",
+      l.front_dBA, l.rear_dBA);
   EXPECT_GT(l.front_dBA, l.rear_dBA);
 }
 
 TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeedAtAMeasuredSlope) {
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46. Checked: the
-  // level rises from 50 to 90 km/h; the slope is printed against that range.
+  // level rises from 50 to 90 km/h at a slope in that range (tpn, quick: B = 43.7, the
+  // element-passing tone's rise with speed, not the tire's noise).
   const double l50 = OnRoad(50, 0.7).rear_dBA, l70 = OnRoad(70, 0.7).rear_dBA,
                l90 = OnRoad(90, 0.7).rear_dBA;
   // Least squares of L on log10 V over the three speeds.
@@ -154,6 +157,8 @@ TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeedAtAMeasuredSlope) {
       "measured B = 27…46 (Table 2.1)\n",
       l50, l70, l90, slope);
   EXPECT_GT(l90, l50);
+  EXPECT_GE(slope, 27.0);  // Table 2.1's measured range
+  EXPECT_LE(slope, 46.0);
 }
 
 }  // namespace

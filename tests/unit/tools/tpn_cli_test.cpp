@@ -502,9 +502,8 @@ TEST(TpnCli, RunRejectsABadThreadCountAndWritesNothing) {
 
 TEST(TpnCli, RunRejectsAnUnknownCouplingAndWritesNothing) {
   Scratch s("run_bad_coupling");
-  const CommandResult run = Tpn("run '" + Source("data/cases/quick_70kmh.toml") +
-                                    "' --coupling both --out out",
-                                s.dir());
+  const CommandResult run =
+      Tpn("run '" + Source("data/cases/quick_70kmh.toml") + "' --coupling both --out out", s.dir());
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("--coupling"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("one-way or two-way"), std::string::npos) << run.err;
