@@ -255,6 +255,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
       v[i] = x.segment<3>(3 * static_cast<Eigen::Index>(i));
     return v;
   };
+  auto last_coupling_log = core::Clock::now();
   graph::StepTasks tasks;
   tasks.microphones = [&] { air->CommitSamples(); };
   tasks.remesh = [&] { air->RegridIfDue(); };
@@ -315,6 +316,17 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
                                  t_next_s - in.TimeStep(), kept));
         }
         if (coupler.statistics().not_converged <= 3) say("warning: " + what + "; going on");
+      }
+      // The iterations logged with the progress: this step's and the run's so far.
+      if (core::SecondsSince(last_coupling_log) > options.progress_interval_s) {
+        last_coupling_log = core::Clock::now();
+        const CouplingStatistics& st = coupler.statistics();
+        say(fmt::format(
+            "coupling: step {} of {}, {} iterations (r_τ = {:.2g}, r_d = {:.2g}); {:.2f} per "
+            "step so far, most {}, {} not converged",
+            step, total_steps, report.iterations, report.stress_residual,
+            report.displacement_residual, st.MeanIterations(), st.most_iterations,
+            st.not_converged));
       }
     };
   }

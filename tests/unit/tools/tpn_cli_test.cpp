@@ -510,6 +510,24 @@ TEST(TpnCli, RunRejectsAnUnknownCouplingAndWritesNothing) {
   EXPECT_FALSE(fs::exists(s.dir() / "out"));
 }
 
+TEST(TpnCli, RunTwoWayLogsAndSummarisesTheCouplingIterations) {
+  Scratch s("run_two_way");
+  const CommandResult run = Tpn("run '" + Source("data/cases/quick_70kmh.toml") +
+                                    "' --coupling two-way --revolutions 0.05 "
+                                    "--settle-revolutions 0 --out out",
+                                s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("coupling: step "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("iterations per step"), std::string::npos) << run.out;
+  std::ifstream in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["inputs"]["coupling"], "two-way");
+  EXPECT_GE(summary["coupling"]["mean_iterations"].get<double>(), 1.0);
+  EXPECT_LE(summary["coupling"]["most_iterations"].get<int>(), 15);
+  EXPECT_EQ(summary["coupling"]["not_converged"].get<int>(), 0);
+  EXPECT_GT(summary["coupling"]["steps"].get<int>(), 10);
+}
+
 TEST(TpnCli, RunOfTheStandardCaseOnTheQuickPresetCutsTheBandAndSaysSo) {
   // make run's command, shortened: the standard case's 2500 Hz band needs 219 067 air cells;
   // --preset quick has 30 000 and cuts the band to 1000 Hz, printing a note.
