@@ -45,10 +45,32 @@
 // K_T = ε_T A P_T (stick) or μλA/|ξ_tr| (P_T − ξ̂ξ̂ᵀ) (slip); the non-symmetric coupling of the
 // slip force to λ and the change of the director are left out (Newton then converges linearly).
 //
+// Where the law is applied (ContactOptions::face_points). At the nodes (face_points = 0, the
+// classic node-to-surface contact), each node carries its tributary area A_i. On a rolling tire
+// that makes the patch grow and shrink by one station's row of springs at a time: the total
+// contact stiffness steps N times a revolution and the faceted tread hammers the road at the
+// element-passing frequency N ω/2π (DESIGN.md §5 (e); 43 % F_z swing on the standard mesh). With
+// face_points = n ≥ 1 the law is integrated over every tread face instead (segment-to-surface
+// contact, Wriggers 2006 §9.2): the
+// face's outer surface is the bilinear interpolation of its corners' outer points,
+//   x_q = Σ_a N_a(ξ_q, η_q) x_c,a,
+// sampled at the midpoints of an n × n split of the parent square, each with weight
+// |J(ξ_q, η_q)| (2/n)² of the rest mid-surface (exact for the planar quads of mesh.hpp). Each
+// point has its own friction history; its force F acts on corner a as N_a F and the moment
+// N_a o_a d_a × F, and its tangent is Gᵀ K G with G = [N_a I, −N_a o_a [d_a]×]_a (3 × 24). A
+// point enters the patch at a time of its own, n per element length: the stiffness then steps n
+// times as often and 1/n as much (standard case, 0.25 + 0.25 revolution: F_z rms 281 → 116 N,
+// CPX rear 115.3 → 103.1 dB(A); README). Faces whose corners are all more than h above the road are
+// skipped (a point's gap on a plane is the N-weighted mean of its corners': never below theirs);
+// their points' histories are cleared, and set again on the way down.
+//
 // Stresses: λ and t per node are forces per tributary area A (a quarter of each adjacent rest
-// mid-surface quad), so Σ λ A = the normal resultant exactly.
+// mid-surface quad), so Σ λ A = the normal resultant exactly. With face integration they are
+// the points' forces lumped to the nodes by N_a (the same identity holds); a node's state is
+// slip if any of its points slips, stick if any touches.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -73,6 +95,10 @@ struct ContactOptions {
   double tangential_ratio = 1.0;
   // Dynamic Coulomb coefficient μ (case: operating.friction). [0, 3]; 0 is frictionless.
   double friction = 0.7;
+  // Contact points per face side (file comment): 0 = at the nodes; n ∈ [1, 8] = n × n points on
+  // every face. 4: the element-passing step of the patch's stiffness falls to a quarter and moves
+  // to 4 N ω/2π.
+  int face_points = 4;
 
   // False with "field = value: rule" in *why (if non-null).
   bool IsValid(std::string* why) const;
@@ -90,6 +116,18 @@ struct ContactSurface {
   double tangential_stiffness_Pa_m = 0.0;  // ε_T
   double friction = 0.0;                   // μ
   int mesh_nodes = 0;                      // node count of the tire mesh (the model may have more)
+
+  // Face integration (file comment); empty faces: the law is applied at the nodes.
+  struct Face {
+    std::array<int, 4> corner{};        // indices into `nodes` (mesh.hpp order)
+    std::vector<double> point_area_m2;  // |J| (2/n)² at each point
+  };
+  std::vector<Face> faces;                         // the quads without a bead node
+  std::vector<std::array<double, 4>> point_shape;  // N_a at each of a face's n² points
+  // The length of a ContactHistory: one per point (faces) or per node.
+  [[nodiscard]] std::size_t HistorySize() const {
+    return faces.empty() ? nodes.size() : faces.size() * point_shape.size();
+  }
 };
 
 // The contact surface of a tire mesh (tire/mesh.hpp) with p_ref = reference_pressure_Pa (the
@@ -108,7 +146,8 @@ struct NodeHistory {
   Eigen::Vector3d anchor_m = Eigen::Vector3d::Zero();
   double slip_m = 0.0;  // accumulated slip path
 };
-using ContactHistory = std::vector<NodeHistory>;  // one per ContactSurface node
+// One per contact point: ContactSurface::HistorySize() (per face point, or per node).
+using ContactHistory = std::vector<NodeHistory>;
 
 // One contact node now.
 struct NodeContact {
@@ -125,9 +164,9 @@ struct NodeContact {
 struct ContactResultants {
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
   double moment_z_Nm = 0.0;
-  double area_in_contact_m2 = 0.0;  // Σ A_i over the nodes in contact (node count, not the patch)
-  int nodes_in_contact = 0;
-  int nodes_slipping = 0;
+  double area_in_contact_m2 = 0.0;  // Σ A over the points (or nodes) in contact, not the patch
+  int nodes_in_contact = 0;         // nodes with a force on them
+  int nodes_slipping = 0;           // of which slipping
 };
 
 struct ContactEvaluation {

@@ -63,15 +63,15 @@ void PutHistory(io::ArchiveWriter& out, const std::string& key, const ContactHis
   out.PutDoubles(key + ".slip_m", slips);
 }
 
-ContactHistory GetHistory(io::ArchiveReader& in, const std::string& key, std::size_t nodes) {
+ContactHistory GetHistory(io::ArchiveReader& in, const std::string& key, std::size_t points) {
   const std::vector<std::int64_t> flags = in.GetInts(key + ".flags");
-  if (flags.size() != nodes)
-    in.Fail(key + ".flags", fmt::format("{} contact nodes", flags.size()),
-            fmt::format("the {} of this mesh (or none)", nodes));
-  const std::vector<Eigen::Vector3d> anchors = in.GetVectors3(key + ".anchor_m", nodes);
-  const std::vector<double> slips = in.GetDoubles(key + ".slip_m", nodes);
-  ContactHistory history(nodes);
-  for (std::size_t i = 0; i < nodes; ++i)
+  if (flags.size() != points)
+    in.Fail(key + ".flags", fmt::format("{} contact points", flags.size()),
+            fmt::format("the {} of this mesh and mesh.contact_points (or none)", points));
+  const std::vector<Eigen::Vector3d> anchors = in.GetVectors3(key + ".anchor_m", points);
+  const std::vector<double> slips = in.GetDoubles(key + ".slip_m", points);
+  ContactHistory history(points);
+  for (std::size_t i = 0; i < points; ++i)
     history[i] = {(flags[i] & 1) != 0, (flags[i] & 2) != 0, anchors[i], slips[i]};
   return history;
 }
@@ -114,7 +114,8 @@ void PutEvaluation(io::ArchiveWriter& out, const ContactEvaluation& ev) {
   out.PutDoubles("rolling.last.resultants", r);
 }
 
-ContactEvaluation GetEvaluation(io::ArchiveReader& in, std::size_t nodes, Eigen::Index dofs) {
+ContactEvaluation GetEvaluation(io::ArchiveReader& in, std::size_t nodes, std::size_t history,
+                                Eigen::Index dofs) {
   ContactEvaluation ev;
   const std::vector<std::int64_t> states = in.GetInts("rolling.last.state");
   if (states.size() != nodes)
@@ -134,7 +135,7 @@ ContactEvaluation GetEvaluation(io::ArchiveReader& in, std::size_t nodes, Eigen:
                    points[i],
                    numbers[3 * i + 2]};
   }
-  ev.history = GetHistory(in, "rolling.last.history", nodes);
+  ev.history = GetHistory(in, "rolling.last.history", history);
   ev.force = in.GetVector("rolling.last.force", dofs);
   ev.resultants = ResultantsAt(in.GetDoubles("rolling.last.resultants", 7).data());
   return ev;
@@ -554,11 +555,12 @@ void RollingRun::Load(io::ArchiveReader& in) {
   m.done_at_start = m.done;
   m.integrator->Load(in);
   const std::size_t nodes = m.result.footprint.contact.nodes.size();
-  m.now.history = GetHistory(in, "rolling.history", nodes);
+  const std::size_t points = m.result.footprint.contact.HistorySize();
+  m.now.history = GetHistory(in, "rolling.history", points);
   const std::vector<double> heave = in.GetDoubles("rolling.heave", 2);
   m.now.height_m = heave[0];
   m.now.heave_velocity = heave[1];
-  m.now.last = GetEvaluation(in, nodes, m.tire.model.DofCount());
+  m.now.last = GetEvaluation(in, nodes, points, m.tire.model.DofCount());
   m.external_forces_N = in.GetVectors3("rolling.external_forces_N");
   if (!m.external_forces_N.empty() && m.external_forces_N.size() != m.tire.model.nodes_m.size())
     in.Fail("rolling.external_forces_N", fmt::format("{} entries", m.external_forces_N.size()),

@@ -155,6 +155,9 @@ std::vector<KeyBinding<MeshSpec>> MeshKeys() {
               "Circumferential grading c: stations at φ = 2πu − c·sin 2πu, spacing at the patch "
               "(1 − c)/(1 + c) of the top's. 0 = uniform (needed by modes and rolling); e.g. 0.6 "
               "for static footprints: 80 divisions as fine at the patch as 320 uniform."),
+      IntegerKey("contact_points", &M::contact_points, 0, 8,
+                 "Contact points per side of each tread face (n × n per face, each with its own "
+                 "friction history); 0 = at the nodes, whose patch grows one station at a time."),
   };
 }
 

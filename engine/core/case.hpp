@@ -107,6 +107,10 @@ struct MeshSpec {
   // spacing at the patch (φ = 0) is (1 − c)/(1 + c) of that at the top. 0 = uniform. For static
   // footprints (cheap fine patches for calibration); modal and rolling analyses need 0.
   double patch_grading = 0.0;
+  // Contact points per side of each tread face (contact/contact.hpp): n × n points, each with its
+  // own friction history; 0 = the node-to-surface contact, whose patch steps one station at a
+  // time (the element-passing hammer, DESIGN.md §5 (e)).
+  int contact_points = 4;
 
   // False with "section.key = value: problem; accepted: …" in *why if a value is out of range
   // or a rule between keys is broken (the same checks as reading a case file).

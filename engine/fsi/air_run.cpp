@@ -34,6 +34,7 @@ AirRunResult RunAir(const core::Case& c, const AirRunOptions& options,
   if (options.on_road) {
     contact::FootprintOptions fo;
     fo.contact.friction = c.operating.friction;
+    fo.contact.face_points = c.mesh.contact_points;
     const pavement::Surface surface =
         pavement::SurfaceFromCase(c.pavement, c.source_file.parent_path());
     const contact::FootprintRun run = contact::SolveFootprints(

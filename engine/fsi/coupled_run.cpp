@@ -112,6 +112,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   result.mode = options.mode;
   contact::RollingOptions ro;
   ro.footprint.contact.friction = c.operating.friction;
+  ro.footprint.contact.face_points = c.mesh.contact_points;
   ro.settle_revolutions =
       options.settle_revolutions >= 0 ? options.settle_revolutions : c.run.settle_revolutions;
   ro.revolutions = options.revolutions >= 0 ? options.revolutions : c.run.revolutions;

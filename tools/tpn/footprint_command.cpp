@@ -223,6 +223,7 @@ int RunFootprint(FootprintArgs args) {
   }
   contact::FootprintOptions options;
   options.contact.friction = c.operating.friction;
+  options.contact.face_points = c.mesh.contact_points;
   options.contact.penetration_ratio = args.penetration_ratio;
   options.load_steps = args.load_steps;
   options.report_iterations = args.verbose;

@@ -91,6 +91,7 @@ int RunRoll(RollArgs args) {
   if (!c.operating.IsValid(&why)) throw OptionError("operating point", "", why, "see --help");
   contact::RollingOptions options;
   options.footprint.contact.friction = c.operating.friction;
+  options.footprint.contact.face_points = c.mesh.contact_points;
   options.revolutions = args.revolutions > 0 ? args.revolutions : c.run.revolutions;
   options.settle_revolutions =
       args.settle_revolutions >= 0 ? args.settle_revolutions : c.run.settle_revolutions;

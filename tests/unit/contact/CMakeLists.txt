@@ -2,6 +2,7 @@
 tpn_add_gtest(NAME unit_contact
   SOURCES
     contact_test.cpp
+    face_contact_test.cpp
     patch_test.cpp
-  DEPS tpn::contact tpn::structure tpn::pavement tpn::core
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::tire tpn::core
   LABELS unit)

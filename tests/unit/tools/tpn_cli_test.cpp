@@ -308,15 +308,18 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   EXPECT_TRUE(std::isfinite(summary["microphones"]["cpx_rear"]["overall_dBA"].get<double>()));
   EXPECT_EQ(summary["microphones"]["cpx_rear"]["spectrum_file"], "spectra.csv");
   EXPECT_EQ(summary["inputs"]["coupling"], "one-way");
-  // 24 stations at ≈ 58.5 rad/s: the element-passing tone at ≈ 224 Hz, in the 250 Hz band.
-  EXPECT_NEAR(summary["element_passing_Hz"].get<double>(), 224.0, 3.0);
+  // 24 stations at ≈ 58.5 rad/s: the element-passing tone at ≈ 224 Hz, on the edge between the
+  // 200 and 250 Hz bands (224.4 Hz): which one holds it follows the free-rolling ω.
+  const double passing_Hz = summary["element_passing_Hz"].get<double>();
+  EXPECT_NEAR(passing_Hz, 224.0, 3.0);
+  const std::string band = passing_Hz < 200.0 * std::pow(2.0, 1.0 / 6.0) ? "200" : "250";
   std::ifstream spectra(s.dir() / "one/spectra.csv");
   std::string header, line;
   std::getline(spectra, header);
   EXPECT_EQ(header, "microphone,band_Hz,power_Pa2,level_dB,level_dBA,artefact");
   bool marked = false;
   while (std::getline(spectra, line))
-    marked = marked || (line.rfind("cpx_rear,250,", 0) == 0 &&
+    marked = marked || (line.rfind("cpx_rear," + band + ",", 0) == 0 &&
                         line.find("element passing ×1") != std::string::npos);
   EXPECT_TRUE(marked);
   // Two threads: the same spectrum (the solvers are deterministic; issue 6 asks 0.1 dB per band).
