@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/timing.hpp"
 #include "io/archive.hpp"
+#include "structure/damping.hpp"
 #include "structure/shell_model.hpp"
 
 namespace tpn::contact {
@@ -162,6 +163,11 @@ bool RollingOptions::IsValid(std::string* why) const {
     return fail(fmt::format("damping_ratio = {:g}: must be in [0, 1]", damping_ratio));
   if (!(damping_frequency_Hz > 0.0))
     return fail(fmt::format("damping_frequency_Hz = {:g}: must be > 0", damping_frequency_Hz));
+  if (!(damping_high_frequency_Hz == 0.0 || damping_high_frequency_Hz > damping_frequency_Hz))
+    return fail(
+        fmt::format("damping_high_frequency_Hz = {:g}: must be 0 (mass damping only) or above "
+                    "damping_frequency_Hz = {:g}",
+                    damping_high_frequency_Hz, damping_frequency_Hz));
   if (!(pavement_heave_Hz > 0.0 && pavement_heave_Hz <= 1000.0))
     return fail(fmt::format("pavement_heave_Hz = {:g}: must be in (0, 1000]", pavement_heave_Hz));
   return true;
@@ -319,10 +325,24 @@ void RollingRun::Impl::Start() {
     now.last = std::move(ev);
   };
 
+  // Structural damping (rolling.hpp): Rayleigh over [f_ref, f_high], or mass damping alone.
+  structure::ExplicitOptions dynamics = options.dynamics;
+  if (dynamics.mass_damping_per_s == 0.0 && dynamics.stiffness_damping_s == 0.0) {
+    if (options.damping_high_frequency_Hz > 0.0) {
+      const structure::RayleighCoefficients c = structure::FitRayleigh(
+          options.damping_ratio, options.damping_frequency_Hz, options.damping_high_frequency_Hz);
+      dynamics.mass_damping_per_s = c.alpha_per_s;
+      dynamics.stiffness_damping_s = c.beta_s;
+    } else {
+      dynamics.mass_damping_per_s =
+          2.0 * options.damping_ratio * 2.0 * std::numbers::pi * options.damping_frequency_Hz;
+    }
+  }
   const Eigen::SparseMatrix<double> k =
       structure::AssembleStiffness(tire.model, tire.options.inflation.assembly);
+  // The stable step shrinks under stiffness damping (explicit_dynamics.hpp).
   result.stable_step =
-      structure::EstimateStableStep(k, mass, structure::HeldNodes(problem), options.dynamics);
+      structure::EstimateStableStep(k, mass, structure::HeldNodes(problem), dynamics);
   dt = result.stable_step.chosen_s;
   result.time_step_s = dt;
   Say(fmt::format("explicit dynamics: {}{}", result.stable_step.BriefReport(),
@@ -330,6 +350,13 @@ void RollingRun::Impl::Start() {
                       ? fmt::format(" (mass scaled ×{:g}², Δt ×{:g})", options.mass_scaling,
                                     options.mass_scaling)
                       : ""));
+  Say(dynamics.stiffness_damping_s > 0.0
+          ? fmt::format("damping: Rayleigh, α = {:.4g} /s, β = {:.4g} s (ζ = {:g} at {:g} and "
+                        "{:g} Hz)",
+                        dynamics.mass_damping_per_s, dynamics.stiffness_damping_s,
+                        options.damping_ratio, options.damping_frequency_Hz,
+                        options.damping_high_frequency_Hz)
+          : fmt::format("damping: mass-proportional, α = {:.4g} /s", dynamics.mass_damping_per_s));
   Say(
       fmt::format("rolling at {:.1f} km/h: ω0 = {:.3f} rad/s ({} r_e = {:.4f} m{}), slip ratio "
                   "{:g}, slip angle {:.2f}°{}",
@@ -341,10 +368,6 @@ void RollingRun::Impl::Start() {
                       ? ""
                       : fmt::format(", turning radius {:g} m", setup.turning_radius_m)));
 
-  structure::ExplicitOptions dynamics = options.dynamics;
-  if (dynamics.mass_damping_per_s == 0.0)
-    dynamics.mass_damping_per_s =
-        2.0 * options.damping_ratio * 2.0 * std::numbers::pi * options.damping_frequency_Hz;
   structure::InitialConditions initial;
   initial.state = fp.state;
   initial.spin_rad_s = omega_rad_s;

@@ -80,13 +80,27 @@ struct RollingOptions {
   // f_ref and ζ·f_ref/f elsewhere. Defaults: the thesis's ζ = 0.04 (§3.5) at 100 Hz, the first
   // tread modes (93.6 Hz, Fig 3.13): the spin-up transient and the hub's torsion die out within
   // the settling; the ~750 Hz element-passing artefact (DESIGN.md §5 (e)) is hardly damped
-  // (ζ ≈ 0.005), on purpose. Stiffness-proportional damping would shorten the stable step ~8×.
-  // Used unless dynamics.mass_damping_per_s is set; 0 = undamped.
+  // (ζ ≈ 0.005). Stiffness-proportional damping fitted at 100 Hz alone would shorten the
+  // stable step ~8×; fitted with the mass part over 100–2500 Hz (damping_high_frequency_Hz, what
+  // case files choose by default, core::RunControl::structural_damping) it costs ≈ 0.76× the
+  // step, gives ζ ≥ 0.0154 across the thesis's band instead of the thesis's 0.04 "for all
+  // frequencies", and takes the standard case's CPX rear from 103.1 to 98.3 dB(A) (README).
+  // Used unless dynamics.mass_damping_per_s or stiffness_damping_s is set; 0 = undamped.
   double damping_ratio = 0.04;
   double damping_frequency_Hz = 100.0;
+  // > damping_frequency_Hz: Rayleigh damping C = αM + βK_t instead, with ζ = damping_ratio at
+  // both frequencies (structure/damping.hpp, two-point fit) and below it between them — nearer
+  // the thesis's "0.04 for all frequencies" (§3.5) across the analysed band, for a stable step
+  // shortened by βω_max/2 (explicit_dynamics.hpp: ≈ 0.76× with 100–2500 Hz on the standard
+  // mesh). 0: mass damping alone.
+  double damping_high_frequency_Hz = 0.0;
 
   bool IsValid(std::string* why) const;
 };
+
+// The upper frequency of the Rayleigh fit that case files choose (run.structural_damping =
+// "rayleigh"): the top of the thesis's band, 500–2500 Hz (Eq 4.26).
+inline constexpr double kRayleighUpperFrequency_Hz = 2500.0;
 
 // One sample of the recorded run.
 struct RollingSample {

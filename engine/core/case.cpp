@@ -184,6 +184,11 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
           "on_fsi_failure", &R::on_fsi_failure,
           {{"stop", OnFailure::kStop}, {"continue", OnFailure::kContinue}},
           "Unconverged coupling step: stop with the last good state, or continue with a warning."),
+      ChoiceKey("structural_damping", &R::structural_damping,
+                {{"mass", StructuralDamping::kMass}, {"rayleigh", StructuralDamping::kRayleigh}},
+                "Tire damping while rolling, ζ = 0.04 (§3.5): rayleigh = exact at 100 and 2500 "
+                "Hz, ≥ 0.0154 between (stable step ≈ 0.76×); mass = exact at 100 Hz, "
+                "0.04·100 Hz/f above."),
       IntegerKey("threads", &R::threads, 0, 1024, "Worker threads; 0 = all cores."),
       IntegerKey("seed", &R::seed, 0, 4294967295.0, "Seed of every random choice (textures, GA)."),
   };

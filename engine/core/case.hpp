@@ -119,6 +119,7 @@ struct MeshSpec {
 
 enum class Coupling { kTwoWay, kOneWay };
 enum class OnFailure { kStop, kContinue };
+enum class StructuralDamping { kMass, kRayleigh };
 
 struct RunControl {
   double revolutions = 1.0;         // recorded tire revolutions
@@ -132,6 +133,11 @@ struct RunControl {
   int fsi_max_iterations = 15;  // Eq 4.17–4.18
   double fsi_tolerance = 1e-3;  // Eq 4.19–4.20, relative
   OnFailure on_fsi_failure = OnFailure::kStop;
+  // The tire's damping while rolling (contact/rolling.hpp), the thesis's ζ = 0.04 "for all
+  // frequencies" (§3.5) as near as a direct integration gets it: Rayleigh, ζ = 0.04 at 100 and
+  // 2500 Hz and ≥ 0.0154 between (the default), or mass damping, ζ = 0.04 at 100 Hz and
+  // 0.04·100 Hz/f above (0.0018 at the 2.2 kHz element-passing harmonic; ~1.4× faster).
+  StructuralDamping structural_damping = StructuralDamping::kRayleigh;
   int threads = 0;  // 0 = all cores
   std::int64_t seed = 1;
 

@@ -113,6 +113,8 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   contact::RollingOptions ro;
   ro.footprint.contact.friction = c.operating.friction;
   ro.footprint.contact.face_points = c.mesh.contact_points;
+  if (c.run.structural_damping == core::StructuralDamping::kRayleigh)
+    ro.damping_high_frequency_Hz = contact::kRayleighUpperFrequency_Hz;
   ro.settle_revolutions =
       options.settle_revolutions >= 0 ? options.settle_revolutions : c.run.settle_revolutions;
   ro.revolutions = options.revolutions >= 0 ? options.revolutions : c.run.revolutions;

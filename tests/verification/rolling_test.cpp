@@ -15,6 +15,7 @@
 #include "contact/verification.hpp"
 #include "core/case.hpp"
 #include "pavement/surface.hpp"
+#include "structure/damping.hpp"
 #include "structure/tire_structure.hpp"
 
 namespace tpn::contact {
@@ -100,6 +101,31 @@ TEST(Rolling, SlipAngleGivesALateralForceTowardsTheWheelHeading) {
   // a substantial share of μFz at 3° (Fig 6.7: near the peak above 3.5°), bounded by it.
   EXPECT_LT(r.mean_force_N.y(), -0.1 * setup.load_N);
   EXPECT_GT(r.mean_force_N.y(), -0.7 * r.mean_force_N.z() * 1.05);
+}
+
+TEST(Rolling, RayleighDampingShortensTheStableStepByItsStiffnessPart) {
+  // RollingOptions::damping_high_frequency_Hz: C = αM + βK with ζ = 0.04 at 100 and 1000 Hz
+  // (structure/damping.hpp). Reference: the central-difference bound with stiffness damping,
+  // Δt_crit = (2/ω_max)(√(1 + ξ²) − ξ), ξ = βω_max/2 (Belytschko, Liu & Moran 2000, Eq 6.2.12).
+  RollingSetup setup;
+  RollingOptions mass_only = Options(0.7, 0.02, 0.0);
+  mass_only.damping_ratio = 0.04;
+  RollingOptions rayleigh = mass_only;
+  rayleigh.damping_high_frequency_Hz = 1000.0;
+  const RollingResult a = Roll(QuickTire(), pavement::Surface::Smooth(), setup, mass_only);
+  const RollingResult b = Roll(QuickTire(), pavement::Surface::Smooth(), setup, rayleigh);
+  const double beta = structure::FitRayleigh(0.04, 100.0, 1000.0).beta_s;
+  const double xi = 0.5 * beta * a.stable_step.omega_max_rad_s;
+  EXPECT_NEAR(b.stable_step.critical_s / a.stable_step.critical_s, std::sqrt(1 + xi * xi) - xi,
+              1e-9);
+  EXPECT_LT(b.stable_step.chosen_s, a.stable_step.chosen_s);
+  // The damped run stays balanced (issue 4: energy drift < 1 %).
+  EXPECT_LT(b.dynamics.max_balance_error, 0.01);
+  RollingOptions bad = rayleigh;
+  bad.damping_high_frequency_Hz = 50.0;  // below damping_frequency_Hz
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("damping_high_frequency_Hz = 50"), std::string::npos) << why;
 }
 
 TEST(Rolling, FootprintAndRollingDoNotDependOnTheThreadCount) {

@@ -23,9 +23,10 @@ int RunTpn(int argc, char** argv) {
       "mobility at the crown), `footprint` (static contact patches under load), `roll`\n"
       "(the rolling tire in time: forces, tread motion), `air` (the air around the rigid\n"
       "rolling tire: probes, spectra, SPL map), `run` (the rolling tire with the air around\n"
-      "it, one-way coupled: spectra and dB(A) at the microphones, and report.html), `report`\n"
-      "(remake report.html from a run's results folder) and `verify acoustics` (the air\n"
-      "solver against analytic references). `tpn COMMAND --help` describes each."};
+      "it, one- or two-way coupled: spectra and dB(A) at the microphones, and report.html),\n"
+      "`report` (remake report.html from a run's results folder) and `verify` (the structure,\n"
+      "contact, acoustics and coupling suites against published and analytic references, and\n"
+      "verification_report.html). `tpn COMMAND --help` describes each."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;

@@ -186,10 +186,11 @@ std::string ContactAreaSvg(const RunOutputs& r) {
   chart.series.push_back({"rolling (forces.csv)", t_ms, r.forces.contact_area_mm2, ""});
   const double static_mm2 = r.footprints.front().area_mm2;
   chart.series.push_back(
-      {"static footprint", {t_ms.front(), t_ms.back()}, {static_mm2, static_mm2}, "#888888"});
+      {"static footprint", {t_ms.front(), t_ms.back()}, {static_mm2, static_mm2}, "#f28e2b"});
   chart.footnote +=
-      "\nRolling: Σ of the tributary areas of the nodes in contact (a node count, coarse on this "
-      "mesh);\nstatic: the area inside the interpolated patch edge (footprint.csv)";
+      "\nRolling: Σ of the areas of the contact points touching (mesh.contact_points per face "
+      "side; at 0, the nodes' tributary areas);\nstatic: the area inside the interpolated patch "
+      "edge (footprint.csv)";
   return io::LineChartSvg(chart);
 }
 

@@ -92,6 +92,8 @@ int RunRoll(RollArgs args) {
   contact::RollingOptions options;
   options.footprint.contact.friction = c.operating.friction;
   options.footprint.contact.face_points = c.mesh.contact_points;
+  if (c.run.structural_damping == core::StructuralDamping::kRayleigh)
+    options.damping_high_frequency_Hz = contact::kRayleighUpperFrequency_Hz;
   options.revolutions = args.revolutions > 0 ? args.revolutions : c.run.revolutions;
   options.settle_revolutions =
       args.settle_revolutions >= 0 ? args.settle_revolutions : c.run.settle_revolutions;
