@@ -80,13 +80,29 @@ struct PointLaw {
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();  // −∂force/∂p (with_tangent only)
 };
 
+// The gap g of Eq 5.3–5.4 at p (pavement frame), the surface below and its upward normal.
+struct Gap {
+  double gap_m = 0.0;
+  pavement::HeightSample below;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+Gap GapAt(const pavement::Surface& surface, const Eigen::Vector3d& p) {
+  Gap g;
+  g.below = surface.At(p.x(), p.y());
+  g.normal = Eigen::Vector3d(-g.below.gradient.x(), -g.below.gradient.y(), 1.0).normalized();
+  g.gap_m = (p.z() - g.below.height_m) * g.normal.z();
+  return g;
+}
+
 PointLaw ApplyLaw(const ContactSurface& contact, const pavement::Surface& surface,
                   const Eigen::Vector3d& p, double area, NodeHistory& h, bool with_tangent) {
   PointLaw law;
-  const pavement::HeightSample hs = surface.At(p.x(), p.y());
-  const Eigen::Vector3d n = Eigen::Vector3d(-hs.gradient.x(), -hs.gradient.y(), 1.0).normalized();
+  const Gap gap = GapAt(surface, p);
+  const pavement::HeightSample& hs = gap.below;
+  const Eigen::Vector3d& n = gap.normal;
   law.normal = n;
-  law.gap_m = (p.z() - hs.height_m) * n.z();
+  law.gap_m = gap.gap_m;
   if (law.gap_m >= 0.0) {
     // The stick point it will land on: the surface point below it (on a sloped texture its
     // own position would put the descent into the tangential offset).
@@ -275,11 +291,7 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
   }
 
   // Over the faces (contact.hpp).
-  for (int k = 0; k < count; ++k) {
-    const pavement::HeightSample hs = surface.At(ev.nodes[k].point_m.x(), ev.nodes[k].point_m.y());
-    const Eigen::Vector3d n = Eigen::Vector3d(-hs.gradient.x(), -hs.gradient.y(), 1.0).normalized();
-    ev.nodes[k].gap_m = (ev.nodes[k].point_m.z() - hs.height_m) * n.z();
-  }
+  for (int k = 0; k < count; ++k) ev.nodes[k].gap_m = GapAt(surface, ev.nodes[k].point_m).gap_m;
   const std::size_t per_face = contact.point_shape.size();
   std::vector<double> normal_N(count, 0.0);
   std::vector<Eigen::Vector3d> tangential_N(count, Eigen::Vector3d::Zero());
