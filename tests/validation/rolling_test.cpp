@@ -169,9 +169,11 @@ TEST(RollingValidation, CorneringForceAgainstSlipAngle) {
     EXPECT_LT(slope, previous);
     previous = slope;
   }
-  EXPECT_NEAR(fy[0] / angles_deg[0], secant, 0.15 * secant);  // linear within 15 % below 2°
-  EXPECT_LT(fy.back(), 1.02 * 0.7 * fz);                      // Coulomb
-  EXPECT_GT(fy.back(), 0.8 * 0.7 * fz);                       // near saturation at 10°
+  // Reference: the brush model's linear range at small α (Pacejka, "Tire and Vehicle Dynamics",
+  // 2012, §3.2: F_y = C_α α); tolerance 15 % of the secant to 2° (the 1° point is 5 % under it).
+  EXPECT_NEAR(fy[0] / angles_deg[0], secant, 0.15 * secant);
+  EXPECT_LT(fy.back(), 1.02 * 0.7 * fz);  // Coulomb
+  EXPECT_GT(fy.back(), 0.8 * 0.7 * fz);   // near saturation at 10°
 }
 
 TEST(RollingValidation, TurningRadiusAndPatchShapeUnderCornering) {
