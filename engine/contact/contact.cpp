@@ -95,14 +95,25 @@ Gap GapAt(const pavement::Surface& surface, const Eigen::Vector3d& p) {
   return g;
 }
 
+// The normal damping of a point: c_N (Pa·s/m) and the step it is applied over (contact.hpp).
+struct PointDamping {
+  double coefficient_Pa_s_m = 0.0;
+  double step_s = 0.0;  // 0: none
+};
+
 PointLaw ApplyLaw(const ContactSurface& contact, const pavement::Surface& surface,
-                  const Eigen::Vector3d& p, double area, NodeHistory& h, bool with_tangent) {
+                  const Eigen::Vector3d& p, double area, NodeHistory& h, bool with_tangent,
+                  const PointDamping& damping) {
   PointLaw law;
   const Gap gap = GapAt(surface, p);
   const pavement::HeightSample& hs = gap.below;
   const Eigen::Vector3d& n = gap.normal;
   law.normal = n;
   law.gap_m = gap.gap_m;
+  // ġ over the step, if the last accepted state had a gap.
+  const double gap_rate_m_s =
+      damping.step_s > 0.0 && h.placed ? (law.gap_m - h.gap_m) / damping.step_s : 0.0;
+  h.gap_m = law.gap_m;
   if (law.gap_m >= 0.0) {
     // The stick point it will land on: the surface point below it (on a sloped texture its
     // own position would put the descent into the tangential offset).
@@ -111,10 +122,11 @@ PointLaw ApplyLaw(const ContactSurface& contact, const pavement::Surface& surfac
     h.anchor_m = Eigen::Vector3d(p.x(), p.y(), hs.height_m);
     return law;
   }
-  // Normal force (penalty, contact.hpp).
+  // Normal force (penalty, contact.hpp), damped in dynamics and never pulling.
   const double k_n = contact.normal_stiffness_Pa_m * area;  // N/m
   law.normal_stiffness_N_m = k_n;
-  law.normal_N = k_n * (-law.gap_m);
+  law.normal_N =
+      std::max(0.0, k_n * (-law.gap_m) - damping.coefficient_Pa_s_m * area * gap_rate_m_s);
   // Friction: elastic-stick return map from the accepted stick point.
   const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - n * n.transpose();
   if (!h.placed) h.anchor_m = Eigen::Vector3d(p.x(), p.y(), hs.height_m);  // sticks here
@@ -204,6 +216,26 @@ ContactSurface BuildContactSurface(const tire::ShellMesh& mesh, double reference
   return s;
 }
 
+void SetNormalDamping(ContactSurface& contact, const std::vector<double>& node_mass_kg,
+                      double ratio) {
+  if (!(ratio >= 0.0 && ratio <= 2.0))
+    throw std::invalid_argument(
+        fmt::format("SetNormalDamping: ratio = {:g}: not in [0, 2]", ratio));
+  if (ratio == 0.0) {
+    contact.normal_damping_Pa_s_m.clear();
+    return;
+  }
+  contact.normal_damping_Pa_s_m.assign(contact.nodes.size(), 0.0);
+  for (std::size_t k = 0; k < contact.nodes.size(); ++k) {
+    const auto node = static_cast<std::size_t>(contact.nodes[k]);
+    if (node >= node_mass_kg.size())
+      throw std::invalid_argument("SetNormalDamping: no mass for a contact node");
+    const double mass_per_area = node_mass_kg[node] / contact.area_m2[k];  // μ, kg/m²
+    contact.normal_damping_Pa_s_m[k] =
+        2.0 * ratio * std::sqrt(contact.normal_stiffness_Pa_m * mass_per_area);
+  }
+}
+
 PatchGrid ContactPatchGrid(const tire::ShellMesh& mesh, const ContactSurface& contact,
                            const ContactEvaluation& evaluation) {
   PatchGrid grid;
@@ -223,10 +255,12 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
                                   const structure::ShellState& state,
                                   const pavement::Surface& surface,
                                   const pavement::PavementPose& pose, const ContactHistory& history,
-                                  bool with_tangent) {
+                                  bool with_tangent, double step_s) {
   const int count = static_cast<int>(contact.nodes.size());
   if (state.NodeCount() != static_cast<int>(model.nodes_m.size()) ||
       (!history.empty() && history.size() != contact.HistorySize()) ||
+      (!contact.normal_damping_Pa_s_m.empty() &&
+       contact.normal_damping_Pa_s_m.size() != contact.nodes.size()) ||
       static_cast<int>(model.nodes_m.size()) < contact.mesh_nodes) {
     throw std::invalid_argument("EvaluateContact: state, model, history and contact do not match");
   }
@@ -257,7 +291,9 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
       const double area = contact.area_m2[k];
       NodeContact& out = ev.nodes[k];
       NodeHistory& h = ev.history[k];
-      const PointLaw law = ApplyLaw(contact, surface, out.point_m, area, h, with_tangent);
+      const PointDamping damping{
+          contact.normal_damping_Pa_s_m.empty() ? 0.0 : contact.normal_damping_Pa_s_m[k], step_s};
+      const PointLaw law = ApplyLaw(contact, surface, out.point_m, area, h, with_tangent, damping);
       out.gap_m = law.gap_m;
       out.slip_m = h.slip_m;
       if (!law.touching) continue;
@@ -309,9 +345,14 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
     for (std::size_t q = 0; q < per_face; ++q) {
       const std::array<double, 4>& shape = contact.point_shape[q];
       Eigen::Vector3d x_q = Eigen::Vector3d::Zero();
-      for (int a = 0; a < 4; ++a) x_q += shape[a] * outer[face.corner[a]];
+      PointDamping damping{0.0, step_s};
+      for (int a = 0; a < 4; ++a) {
+        x_q += shape[a] * outer[face.corner[a]];
+        if (!contact.normal_damping_Pa_s_m.empty())
+          damping.coefficient_Pa_s_m += shape[a] * contact.normal_damping_Pa_s_m[face.corner[a]];
+      }
       const PointLaw law = ApplyLaw(contact, surface, pavement::ToPavement(pose, x_q),
-                                    face.point_area_m2[q], h[q], with_tangent);
+                                    face.point_area_m2[q], h[q], with_tangent, damping);
       if (!law.touching) continue;
       touched = true;
       const Eigen::Vector3d force = rot * law.force_N;  // axle frame

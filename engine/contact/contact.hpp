@@ -64,6 +64,21 @@
 // skipped (a point's gap on a plane is the N-weighted mean of its corners': never below theirs);
 // their points' histories are cleared, and set again on the way down.
 //
+// Normal damping (dynamics only). The penalty spring and the tread's mass make an oscillator the
+// constraint of Eq 5.1 does not have: on the standard mesh the tread bounces on it at ≈ 1.5 kHz,
+// where the element passing's second harmonic (1 488 Hz at 70 km/h) drives it, and a stiffer
+// penalty only moves it up to other harmonics (0.1 % penetration: to 4.5 kHz, F_z rms 118 →
+// 269 N). The constraint's contact is inelastic (a point that lands stays on the road); the
+// penalty comes near it by damping that oscillator critically: λ = ε_N (−g) + c_N (−ġ),
+// c_N = 2 ζ_N √(ε_N μ) with μ the tread's mass per area (the lumped node mass over A_i,
+// interpolated to the face points), ζ_N = 1 by default (SetNormalDamping), and λ ≥ 0 (a receding
+// point is let go, never pulled). A landing point then rebounds with e⁻² = 0.14 of its speed (98 %
+// of its energy gone; Schwager & Pöschel, Granular Matter 9, 2007), against 1 undamped. ġ is the
+// change of the point's gap since the accepted history over the step (EvaluateContact's step_s), so
+// a moving texture and the pavement's heave are in it; the static solve (step_s = 0) has none. It
+// costs the explicit step nothing measurable: ω_c Δt ≈ 0.1 against the damped bound 2(√(1+ζ²) − ζ)
+// = 0.83 at ζ = 1.
+//
 // Stresses: λ and t per node are forces per tributary area A (a quarter of each adjacent rest
 // mid-surface quad), so Σ λ A = the normal resultant exactly. With face integration they are
 // the points' forces lumped to the nodes by N_a (the same identity holds); a node's state is
@@ -116,6 +131,8 @@ struct ContactSurface {
   double tangential_stiffness_Pa_m = 0.0;  // ε_T
   double friction = 0.0;                   // μ
   int mesh_nodes = 0;                      // node count of the tire mesh (the model may have more)
+  // c_N per node (Pa·s/m; file comment, SetNormalDamping); empty: undamped.
+  std::vector<double> normal_damping_Pa_s_m;
 
   // Face integration (file comment); empty faces: the law is applied at the nodes.
   struct Face {
@@ -135,6 +152,12 @@ struct ContactSurface {
 ContactSurface BuildContactSurface(const tire::ShellMesh& mesh, double reference_pressure_Pa,
                                    const ContactOptions& options);
 
+// Damps the normal law critically times `ratio` (file comment): c_N,i = 2 ratio √(ε_N m_i/A_i)
+// from the mass m_i of each contact node (indexed by tire node id, as structure::LumpedMass).
+// ratio ∈ [0, 2]; 0 removes the damping. Throws std::invalid_argument for a short mass list.
+void SetNormalDamping(ContactSurface& contact, const std::vector<double>& node_mass_kg,
+                      double ratio);
+
 enum class NodeState : std::uint8_t { kOpen, kStick, kSlip };
 
 // What the friction law remembers of a node between accepted states.
@@ -145,6 +168,7 @@ struct NodeHistory {
   // at the last accepted state.
   Eigen::Vector3d anchor_m = Eigen::Vector3d::Zero();
   double slip_m = 0.0;  // accumulated slip path
+  double gap_m = 0.0;   // g at the last accepted state (with placed), for ġ of the damping
 };
 // One per contact point: ContactSurface::HistorySize() (per face point, or per node).
 using ContactHistory = std::vector<NodeHistory>;
@@ -183,12 +207,14 @@ struct ContactEvaluation {
 
 // The contact of the tire in `state` (model = the tire's ShellModel, nodes numbered as the mesh)
 // with the pavement `surface` at `pose` (pavement/motion.hpp), from the accepted `history` (empty:
-// nothing touched before). Throws std::invalid_argument for mismatched sizes.
+// nothing touched before). step_s > 0: the time since the history's state, for the normal
+// damping (file comment; the tangent leaves it out); 0: static, undamped. Throws
+// std::invalid_argument for mismatched sizes.
 ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure::ShellModel& model,
                                   const structure::ShellState& state,
                                   const pavement::Surface& surface,
                                   const pavement::PavementPose& pose, const ContactHistory& history,
-                                  bool with_tangent);
+                                  bool with_tangent, double step_s = 0.0);
 
 // The patch grid (patch.hpp) of an evaluation: each mesh node's outer point on the pavement plane
 // (pavement frame) and its gap; the beads, which never touch, as far away.

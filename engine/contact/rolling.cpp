@@ -6,9 +6,11 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "core/timing.hpp"
@@ -54,14 +56,17 @@ void PutHistory(io::ArchiveWriter& out, const std::string& key, const ContactHis
   std::vector<std::int64_t> flags;
   std::vector<Eigen::Vector3d> anchors;
   std::vector<double> slips;
+  std::vector<double> gaps;
   for (const NodeHistory& h : history) {
     flags.push_back((h.touching ? 1 : 0) + (h.placed ? 2 : 0));
     anchors.push_back(h.anchor_m);
     slips.push_back(h.slip_m);
+    gaps.push_back(h.gap_m);
   }
   out.PutInts(key + ".flags", flags);
   out.PutVectors3(key + ".anchor_m", anchors);
   out.PutDoubles(key + ".slip_m", slips);
+  out.PutDoubles(key + ".gap_m", gaps);
 }
 
 ContactHistory GetHistory(io::ArchiveReader& in, const std::string& key, std::size_t points) {
@@ -71,9 +76,10 @@ ContactHistory GetHistory(io::ArchiveReader& in, const std::string& key, std::si
             fmt::format("the {} of this mesh and mesh.contact_points (or none)", points));
   const std::vector<Eigen::Vector3d> anchors = in.GetVectors3(key + ".anchor_m", points);
   const std::vector<double> slips = in.GetDoubles(key + ".slip_m", points);
+  const std::vector<double> gaps = in.GetDoubles(key + ".gap_m", points);
   ContactHistory history(points);
   for (std::size_t i = 0; i < points; ++i)
-    history[i] = {(flags[i] & 1) != 0, (flags[i] & 2) != 0, anchors[i], slips[i]};
+    history[i] = {(flags[i] & 1) != 0, (flags[i] & 2) != 0, anchors[i], slips[i], gaps[i]};
   return history;
 }
 
@@ -144,6 +150,66 @@ ContactEvaluation GetEvaluation(io::ArchiveReader& in, std::size_t nodes, std::s
 
 }  // namespace
 
+ContactOptions ContactOptionsOf(const core::Case& c) {
+  ContactOptions o;
+  o.friction = c.operating.friction;
+  o.face_points = c.mesh.contact_points;
+  return o;
+}
+
+RollingOptions RollingOptionsOf(const core::Case& c) {
+  RollingOptions o;
+  o.footprint.contact = ContactOptionsOf(c);
+  if (c.run.structural_damping == core::StructuralDamping::kRayleigh)
+    o.damping_high_frequency_Hz = kRayleighUpperFrequency_Hz;
+  o.steady_start = c.run.rolling_start == core::RollingStart::kSteady;
+  o.contact_damping_ratio = c.run.contact_damping;
+  o.settle_revolutions = c.run.settle_revolutions;
+  o.revolutions = c.run.revolutions;
+  o.sample_interval_s = c.run.time_step_s;
+  return o;
+}
+
+SteadyRollingVelocities SteadyRollingVelocitiesOf(const tire::ShellMesh& mesh,
+                                                  const structure::ShellState& state,
+                                                  double omega_rad_s) {
+  const int stations = mesh.circumferential_divisions;
+  const int meridional = mesh.meridional_nodes;
+  const auto count = mesh.nodes_m.size();
+  if (stations < 3 || static_cast<std::size_t>(stations * meridional) > count ||
+      static_cast<std::size_t>(state.NodeCount()) < count) {
+    throw std::invalid_argument("SteadyRollingVelocitiesOf: the state does not fit the mesh");
+  }
+  SteadyRollingVelocities v;
+  v.velocity_m_s.assign(count, Eigen::Vector3d::Zero());
+  v.angular_velocity_rad_s.assign(count, Eigen::Vector3d::Zero());
+  const auto wrap = [](double a) { return std::remainder(a, 2.0 * std::numbers::pi); };
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
+  for (int j = 0; j < stations; ++j) {
+    const int ahead = (j + 1) % stations;
+    const int behind = (j + stations - 1) % stations;
+    for (int i = 0; i < meridional; ++i) {
+      const auto n = static_cast<std::size_t>(mesh.NodeId(j, i));
+      const auto a = static_cast<std::size_t>(mesh.NodeId(ahead, i));
+      const auto b = static_cast<std::size_t>(mesh.NodeId(behind, i));
+      const Eigen::Vector3d& xa = mesh.nodes_m[a];
+      const Eigen::Vector3d& xb = mesh.nodes_m[b];
+      // The stations' angles about the axle (mesh.hpp: the axle is the y axis through the origin).
+      const double span = wrap(std::atan2(xa.x(), xa.z()) - std::atan2(xb.x(), xb.z()));
+      if (std::abs(span) < 1e-12) continue;  // on the axis (no such node on a tire)
+      const Eigen::Vector3d dw = (state.displacement_m[a] - state.displacement_m[b]) / span;
+      const Eigen::Matrix3d& q = state.rotation[n];
+      const Eigen::Matrix3d dq = (state.rotation[a] - state.rotation[b]) / span;
+      const Eigen::Matrix3d spin = dq * q.transpose();  // skew to second order
+      const Eigen::Vector3d axial(0.5 * (spin(2, 1) - spin(1, 2)), 0.5 * (spin(0, 2) - spin(2, 0)),
+                                  0.5 * (spin(1, 0) - spin(0, 1)));
+      v.velocity_m_s[n] = omega_rad_s * dw - omega_rad_s * axis.cross(state.displacement_m[n]);
+      v.angular_velocity_rad_s[n] = omega_rad_s * (q * axis - axis) + omega_rad_s * axial;
+    }
+  }
+  return v;
+}
+
 bool RollingOptions::IsValid(std::string* why) const {
   auto fail = [why](std::string message) {
     if (why != nullptr) *why = std::move(message);
@@ -161,6 +227,9 @@ bool RollingOptions::IsValid(std::string* why) const {
     return fail(fmt::format("mass_scaling = {:g}: must be in [1, 100]", mass_scaling));
   if (!(damping_ratio >= 0.0 && damping_ratio <= 1.0))
     return fail(fmt::format("damping_ratio = {:g}: must be in [0, 1]", damping_ratio));
+  if (!(contact_damping_ratio >= 0.0 && contact_damping_ratio <= 2.0))
+    return fail(
+        fmt::format("contact_damping_ratio = {:g}: must be in [0, 2]", contact_damping_ratio));
   if (!(damping_frequency_Hz > 0.0))
     return fail(fmt::format("damping_frequency_Hz = {:g}: must be > 0", damping_frequency_Hz));
   if (!(damping_high_frequency_Hz == 0.0 || damping_high_frequency_Hz > damping_frequency_Hz))
@@ -272,6 +341,8 @@ void RollingRun::Impl::Start() {
   for (double& m : mass.translational_kg) m *= s2;
   for (double& m : mass.rotary_kg_m2) m *= s2;
   mass.total_kg *= s2;
+  // The penalty's bounce damped out (contact.hpp, "Normal damping").
+  SetNormalDamping(result.footprint.contact, mass.translational_kg, options.contact_damping_ratio);
 
   motion.kind = setup.turning;
   motion.speed_m_s = setup.speed_m_s;
@@ -312,8 +383,8 @@ void RollingRun::Impl::Start() {
   problem.contact = [this, &cs](double time_s, const structure::ShellState& state,
                                 const std::vector<Eigen::Vector3d>&, Eigen::VectorXd* force) {
     motion.height_m = now.height_m;
-    ContactEvaluation ev = EvaluateContact(cs, tire.model, state, surface,
-                                           pavement::PoseAt(motion, time_s), now.history, false);
+    ContactEvaluation ev = EvaluateContact(
+        cs, tire.model, state, surface, pavement::PoseAt(motion, time_s), now.history, false, dt);
     now.history = ev.history;  // one evaluation per step: accepted at once
     *force += ev.force;
     for (std::size_t k = 0; k < external_forces_N.size(); ++k)
@@ -371,6 +442,24 @@ void RollingRun::Impl::Start() {
   structure::InitialConditions initial;
   initial.state = fp.state;
   initial.spin_rad_s = omega_rad_s;
+  if (options.steady_start) {
+    SteadyRollingVelocities steady = SteadyRollingVelocitiesOf(tire.mesh, fp.state, omega_rad_s);
+    // The points in the patch roll on the road, not into it: their velocity normal to it (z, the
+    // smooth plane's normal; the road moves along x) is zero, which the central differences
+    // across the patch's edges only approach on a fine mesh (rolling.hpp, steady_start).
+    for (std::size_t k = 0; k < cs.nodes.size(); ++k) {
+      if (fp.nodes[k].state == NodeState::kOpen) continue;
+      const auto n = static_cast<std::size_t>(cs.nodes[k]);
+      const Eigen::Vector3d spin_velocity =
+          omega_rad_s *
+          Eigen::Vector3d::UnitY().cross(tire.model.nodes_m[n] + fp.state.displacement_m[n]);
+      steady.velocity_m_s[n].z() = -spin_velocity.z();
+    }
+    steady.velocity_m_s.resize(tire.model.nodes_m.size(), Eigen::Vector3d::Zero());
+    steady.angular_velocity_rad_s.resize(tire.model.nodes_m.size(), Eigen::Vector3d::Zero());
+    initial.velocity_m_s = std::move(steady.velocity_m_s);
+    initial.angular_velocity_rad_s = std::move(steady.angular_velocity_rad_s);
+  }
   integrator.emplace(cr, mass, std::move(problem), dynamics, dt, initial);
 
   const double revolution_s = 2.0 * std::numbers::pi / omega_rad_s;

@@ -5,7 +5,8 @@
 //   1. the static footprint at the wheel load (footprint.hpp): inflation, then the pavement
 //      brought up under load control — the state, pavement height, friction history and the
 //      vertical stiffness k_v = ∂F_z/∂z of the loaded tire;
-//   2. the tire set spinning at ω0 as a rigid body about the axle, the pavement set moving, and
+//   2. the tire set rolling at ω0 (with the velocities of steady rolling, or spinning as a rigid
+//      body: RollingOptions::steady_start), the pavement set moving, and
 //      the explicit central-difference integration (structure/explicit_dynamics.hpp) of the
 //      co-rotational shell under follower pressure with the contact of contact.hpp called every
 //      step (its friction history accepted every step);
@@ -42,6 +43,7 @@
 
 #include "contact/contact.hpp"
 #include "contact/footprint.hpp"
+#include "core/case.hpp"
 #include "pavement/motion.hpp"
 #include "pavement/surface.hpp"
 #include "structure/explicit_dynamics.hpp"
@@ -94,9 +96,43 @@ struct RollingOptions {
   // shortened by βω_max/2 (explicit_dynamics.hpp: ≈ 0.76× with 100–2500 Hz on the standard
   // mesh). 0: mass damping alone.
   double damping_high_frequency_Hz = 0.0;
+  // How the tire is set rolling (stage 2). True: with the velocities of steady rolling
+  // (SteadyRollingVelocities): the static footprint's deformation stands still in space while the
+  // material turns through it, so the patch's edges start with the radial and rotation rates they
+  // have when rolling; the nodes in the patch start with no velocity into the road. False: the
+  // footprint's state turned as a rigid body (the material entering and leaving the patch starts
+  // with none of them, and the tire rings at its 300–400 Hz modes until the damping takes it out:
+  // on the standard case that ringing is the 315–400 Hz hump).
+  bool steady_start = true;
+  // ζ_N of the contact's normal damping (contact.hpp, "Normal damping"): 1 = critical, near the
+  // inelastic landing of the thesis's constraint contact (restitution 0.14); 0 = an undamped
+  // penalty spring (the tread bounces on it at ≈ 1.5 kHz on the standard mesh). [0, 2].
+  double contact_damping_ratio = 1.0;
 
   bool IsValid(std::string* why) const;
 };
+
+// The contact law and rolling options a case file asks for: operating.friction,
+// mesh.contact_points, run.structural_damping, run.rolling_start, run.contact_damping,
+// run.settle_revolutions,
+// run.revolutions and run.time_step_s (the sample interval); the rest at their defaults.
+ContactOptions ContactOptionsOf(const core::Case& c);
+RollingOptions RollingOptionsOf(const core::Case& c);
+
+// What the velocities of steady rolling at ω (rad/s, about +y) add to the rigid spin ω × (X + u)
+// of a deformed state. In the Lagrangian frame steady rolling is a deformation w(φ) that stands
+// still in space, φ the angle about the axle (atan2(x, z)), through which the material turns at
+// ω: x(t) = R_y(ωt) X + w(φ + ωt), so v = ω × X + ω ∂w/∂φ, and with Q(φ) the nodes' rotation
+// the angular velocity is ω Q e_y + ω axial(∂Q/∂φ Qᵀ). ∂/∂φ by central differences over the
+// stations (second order on the uniform mesh). One entry per mesh node; the additions to
+// structure::InitialConditions' spin.
+struct SteadyRollingVelocities {
+  std::vector<Eigen::Vector3d> velocity_m_s;
+  std::vector<Eigen::Vector3d> angular_velocity_rad_s;
+};
+SteadyRollingVelocities SteadyRollingVelocitiesOf(const tire::ShellMesh& mesh,
+                                                  const structure::ShellState& state,
+                                                  double omega_rad_s);
 
 // The upper frequency of the Rayleigh fit that case files choose (run.structural_damping =
 // "rayleigh"): the top of the thesis's band, 500–2500 Hz (Eq 4.26).

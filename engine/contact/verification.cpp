@@ -87,7 +87,10 @@ RollingOptions RollingVerificationOptions(double friction, double revolutions,
                                           double settle_revolutions) {
   RollingOptions o;
   o.footprint.contact.friction = friction;
-  o.damping_ratio = friction == 0.0 ? 0.0 : o.damping_ratio;  // frictionless: no dissipation
+  if (friction == 0.0) {  // frictionless: no dissipation at all
+    o.damping_ratio = 0.0;
+    o.contact_damping_ratio = 0.0;
+  }
   o.revolutions = revolutions;
   o.settle_revolutions = settle_revolutions;
   return o;

@@ -189,6 +189,15 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
                 "Tire damping while rolling, ζ = 0.04 (§3.5): rayleigh = exact at 100 and 2500 "
                 "Hz, ≥ 0.0154 between (stable step ≈ 0.76×); mass = exact at 100 Hz, "
                 "0.04·100 Hz/f above."),
+      ChoiceKey("rolling_start", &R::rolling_start,
+                {{"steady", RollingStart::kSteady}, {"spin", RollingStart::kSpin}},
+                "How the tire starts rolling: steady = the velocities of steady rolling through "
+                "the static footprint; spin = the footprint turned as a rigid body (rings at "
+                "300–400 Hz)."),
+      RealKey("contact_damping", &R::contact_damping, "", 1.0, 0.0, 2.0,
+              "Damping ratio of the contact's penalty spring while rolling: 1 = critical (near "
+              "the constraint contact's inelastic landing), 0 = undamped (the tread bounces "
+              "at ≈ 1.5 kHz)."),
       IntegerKey("threads", &R::threads, 0, 1024, "Worker threads; 0 = all cores."),
       IntegerKey("seed", &R::seed, 0, 4294967295.0, "Seed of every random choice (textures, GA)."),
   };

@@ -120,6 +120,7 @@ struct MeshSpec {
 enum class Coupling { kTwoWay, kOneWay };
 enum class OnFailure { kStop, kContinue };
 enum class StructuralDamping { kMass, kRayleigh };
+enum class RollingStart { kSteady, kSpin };
 
 struct RunControl {
   double revolutions = 1.0;         // recorded tire revolutions
@@ -138,6 +139,14 @@ struct RunControl {
   // 2500 Hz and ≥ 0.0154 between (the default), or mass damping, ζ = 0.04 at 100 Hz and
   // 0.04·100 Hz/f above (0.0018 at the 2.2 kHz element-passing harmonic; ~1.4× faster).
   StructuralDamping structural_damping = StructuralDamping::kRayleigh;
+  // How the tire is set rolling (contact/rolling.hpp, RollingOptions::steady_start): with the
+  // velocities of steady rolling through the static footprint (the default), or the footprint
+  // spun as a rigid body (the start rings at the tire's 300–400 Hz modes).
+  RollingStart rolling_start = RollingStart::kSteady;
+  // ζ_N of the contact's normal damping while rolling (contact/contact.hpp, "Normal damping"):
+  // 1 = critical, near the inelastic landing of the thesis's constraint contact; 0 = an undamped
+  // penalty spring, on which the tread bounces at ≈ 1.5 kHz on the standard mesh.
+  double contact_damping = 1.0;
   int threads = 0;  // 0 = all cores
   std::int64_t seed = 1;
 

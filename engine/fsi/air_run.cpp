@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "contact/footprint.hpp"
+#include "contact/rolling.hpp"
 #include "core/error.hpp"
 #include "core/timing.hpp"
 #include "fluid/immersed.hpp"
@@ -33,8 +34,7 @@ AirRunResult RunAir(const core::Case& c, const AirRunOptions& options,
   double patch_half_length = 0.0;
   if (options.on_road) {
     contact::FootprintOptions fo;
-    fo.contact.friction = c.operating.friction;
-    fo.contact.face_points = c.mesh.contact_points;
+    fo.contact = contact::ContactOptionsOf(c);
     const pavement::Surface surface =
         pavement::SurfaceFromCase(c.pavement, c.source_file.parent_path());
     const contact::FootprintRun run = contact::SolveFootprints(

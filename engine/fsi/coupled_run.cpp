@@ -110,15 +110,9 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   const bool two_way = options.mode == CouplingMode::kTwoWay;
   CoupledRunResult result;
   result.mode = options.mode;
-  contact::RollingOptions ro;
-  ro.footprint.contact.friction = c.operating.friction;
-  ro.footprint.contact.face_points = c.mesh.contact_points;
-  if (c.run.structural_damping == core::StructuralDamping::kRayleigh)
-    ro.damping_high_frequency_Hz = contact::kRayleighUpperFrequency_Hz;
-  ro.settle_revolutions =
-      options.settle_revolutions >= 0 ? options.settle_revolutions : c.run.settle_revolutions;
-  ro.revolutions = options.revolutions >= 0 ? options.revolutions : c.run.revolutions;
-  ro.sample_interval_s = c.run.time_step_s;
+  contact::RollingOptions ro = contact::RollingOptionsOf(c);
+  if (options.settle_revolutions >= 0) ro.settle_revolutions = options.settle_revolutions;
+  if (options.revolutions >= 0) ro.revolutions = options.revolutions;
   // The checkpoint's header, and the checkpoint to resume from, checked before any work.
   CheckpointHeader header =
       MakeCheckpointHeader(c, RunOptionsText(options, ro, c), options.checkpoint_labels);

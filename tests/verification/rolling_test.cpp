@@ -128,6 +128,32 @@ TEST(Rolling, RayleighDampingShortensTheStableStepByItsStiffnessPart) {
   EXPECT_NE(why.find("damping_high_frequency_Hz = 50"), std::string::npos) << why;
 }
 
+TEST(Rolling, SteadyStartAndContactDampingCalmTheFirstRevolution) {
+  // RollingOptions::steady_start and contact_damping_ratio (contact.hpp, "Normal damping"):
+  // started with the velocities of steady rolling, the footprint's deformation stands still in
+  // space from the first step; damped critically, the tread does not bounce on the penalty
+  // springs. Reference: the rigid spin start of an undamped penalty, recorded from t = 0.
+  RollingSetup setup;
+  RollingOptions old_start = Options(0.7, 0.25, 0.0);
+  old_start.steady_start = false;
+  old_start.contact_damping_ratio = 0.0;
+  RollingOptions steady = old_start;
+  steady.steady_start = true;
+  RollingOptions damped = steady;
+  damped.contact_damping_ratio = 1.0;
+  const RollingResult a = RollQuick(setup, old_start);
+  const RollingResult b = RollQuick(setup, steady);
+  const RollingResult c = RollQuick(setup, damped);
+  // F_z's swing over the first quarter revolution, (max − min)/mean: each change lowers it
+  // (seen: 64.6 %, 53.0 %, 34.3 %; the steady start does less on this mesh's 24 stations, whose
+  // central differences see the patch's edges coarsely, than on the standard 80: there the first
+  // 0.05 revolution's F_z rms falls from 793 to 167 N, README).
+  EXPECT_LT(b.fz_relative_fluctuation, 0.9 * a.fz_relative_fluctuation);
+  EXPECT_LT(c.fz_relative_fluctuation, 0.8 * b.fz_relative_fluctuation);
+  // The damping's work is the contact's: the balance still closes (issue 4: drift < 1 %).
+  EXPECT_LT(c.dynamics.max_balance_error, 0.01);
+}
+
 TEST(Rolling, FootprintAndRollingDoNotDependOnTheThreadCount) {
   // The project's rule: 1 vs 2 threads agree to round-off. Assembly sums in element order and
   // contact runs in node order, so here they agree exactly.

@@ -15,6 +15,7 @@
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "contact/footprint.hpp"
+#include "contact/rolling.hpp"
 #include "core/case.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
@@ -222,8 +223,7 @@ int RunFootprint(FootprintArgs args) {
     }
   }
   contact::FootprintOptions options;
-  options.contact.friction = c.operating.friction;
-  options.contact.face_points = c.mesh.contact_points;
+  options.contact = contact::ContactOptionsOf(c);
   options.contact.penetration_ratio = args.penetration_ratio;
   options.load_steps = args.load_steps;
   options.report_iterations = args.verbose;

@@ -89,15 +89,9 @@ int RunRoll(RollArgs args) {
   }
   std::string why;
   if (!c.operating.IsValid(&why)) throw OptionError("operating point", "", why, "see --help");
-  contact::RollingOptions options;
-  options.footprint.contact.friction = c.operating.friction;
-  options.footprint.contact.face_points = c.mesh.contact_points;
-  if (c.run.structural_damping == core::StructuralDamping::kRayleigh)
-    options.damping_high_frequency_Hz = contact::kRayleighUpperFrequency_Hz;
-  options.revolutions = args.revolutions > 0 ? args.revolutions : c.run.revolutions;
-  options.settle_revolutions =
-      args.settle_revolutions >= 0 ? args.settle_revolutions : c.run.settle_revolutions;
-  options.sample_interval_s = c.run.time_step_s;
+  contact::RollingOptions options = contact::RollingOptionsOf(c);
+  if (args.revolutions > 0) options.revolutions = args.revolutions;
+  if (args.settle_revolutions >= 0) options.settle_revolutions = args.settle_revolutions;
   options.mass_scaling = args.mass_scaling;
   if (!options.IsValid(&why)) throw OptionError("roll options", "", why, "see --help");
   if (args.snapshots_per_revolution < 0 || args.snapshots_per_revolution > 1000) {
