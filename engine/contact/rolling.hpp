@@ -101,8 +101,8 @@ struct RollingOptions {
   // material turns through it, so the patch's edges start with the radial and rotation rates they
   // have when rolling; the nodes in the patch start with no velocity into the road. False: the
   // footprint's state turned as a rigid body (the material entering and leaving the patch starts
-  // with none of them, and the tire rings at its 300–400 Hz modes until the damping takes it out:
-  // on the standard case that ringing is the 315–400 Hz hump).
+  // with none of them). Standard case, first 0.05 revolution: F_z rms 793 N spinning, 167 N
+  // steady; the CPX level moves by 0.2 dB (README: the 315–400 Hz hump is not this).
   bool steady_start = true;
   // ζ_N of the contact's normal damping (contact.hpp, "Normal damping"): 1 = critical, near the
   // inelastic landing of the thesis's constraint contact (restitution 0.14); 0 = an undamped

@@ -192,8 +192,8 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
       ChoiceKey("rolling_start", &R::rolling_start,
                 {{"steady", RollingStart::kSteady}, {"spin", RollingStart::kSpin}},
                 "How the tire starts rolling: steady = the velocities of steady rolling through "
-                "the static footprint; spin = the footprint turned as a rigid body (rings at "
-                "300–400 Hz)."),
+                "the static footprint; spin = the footprint turned as a rigid body (F_z's start "
+                "transient ≈ 5× larger)."),
       RealKey("contact_damping", &R::contact_damping, "", 1.0, 0.0, 2.0,
               "Damping ratio of the contact's penalty spring while rolling: 1 = critical (near "
               "the constraint contact's inelastic landing), 0 = undamped (the tread bounces "

@@ -141,7 +141,7 @@ struct RunControl {
   StructuralDamping structural_damping = StructuralDamping::kRayleigh;
   // How the tire is set rolling (contact/rolling.hpp, RollingOptions::steady_start): with the
   // velocities of steady rolling through the static footprint (the default), or the footprint
-  // spun as a rigid body (the start rings at the tire's 300–400 Hz modes).
+  // spun as a rigid body (F_z's start transient ≈ 5× larger).
   RollingStart rolling_start = RollingStart::kSteady;
   // ζ_N of the contact's normal damping while rolling (contact/contact.hpp, "Normal damping"):
   // 1 = critical, near the inelastic landing of the thesis's constraint contact; 0 = an undamped

@@ -108,13 +108,13 @@ TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
   EXPECT_GT(l90, l70);
 }
 
-TEST(NoiseValidation, DISABLED_FrictionMakesTheRollingTireLouder) {
+TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
   // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB).
-  // Checked: louder with friction at CPX rear. Disabled: with the face contact (contact.hpp,
-  // mesh.contact_points = 4) and Rayleigh damping the quick preset gives 120.6 with against
-  // 120.9 dB(A) without (−0.4 dB; +0.8 dB with the node contact and mass damping). The thesis finds
-  // the friction in the band above 1200 Hz and none below 800 Hz (§5.4), and the quick band stops
-  // at 1000 Hz: this preset cannot see it. The standard-preset figure is in the issue-6 note.
+  // Checked: louder with friction at CPX rear. With the steady start and the damped contact
+  // (contact/rolling.hpp) the quick preset gives 118.0 against 117.8 dB(A): +0.2 dB, a twentieth
+  // of the thesis's (it was −0.4 dB before them and disabled; +0.8 dB with the node contact and
+  // mass damping). The thesis finds the friction in the band above 1200 Hz and none below
+  // 800 Hz (§5.4), and the quick band stops at 1000 Hz: this preset hardly sees it.
   const double with = OnRoad(70, 0.7).rear_dBA, without = OnRoad(70, 0.0).rear_dBA;
   fmt::print(
       "μ = 0.7 vs 0, 70 km/h, CPX rear: tpn {:.1f} vs {:.1f} dB(A) ({:+.1f} dB) | thesis 91 vs "
@@ -125,9 +125,9 @@ TEST(NoiseValidation, DISABLED_FrictionMakesTheRollingTireLouder) {
 
 TEST(NoiseValidation, DISABLED_WithFrictionTheTireIsLouderAheadThanBehind) {
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. tpn on the quick
-  // preset: CPX front 119.4 against rear 120.6 dB(A) with the face contact and Rayleigh damping
-  // (one-way, 0.25 + 0.5 revolutions; 124.0 against 125.8 with the node contact and mass
-  // damping, 0.25 + 0.1): behind is louder. Both are
+  // preset: CPX front 114.9 against rear 118.0 dB(A) with the steady start and the damped
+  // contact (119.4 against 120.6 before them; one-way, 0.25 + 0.5 revolutions; 124.0 against
+  // 125.8 with the node contact and mass damping, 0.25 + 0.1): behind is louder. Both are
   // the element-passing tone's, which the tread radiates as it leaves the patch at the trailing
   // edge; disabled until that artefact is gone.
   const Levels& l = OnRoad(70, 0.7);
@@ -171,8 +171,8 @@ TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeed) {
 TEST(NoiseValidation, DISABLED_OnTheRoadTheSpeedSlopeIsInTheMeasuredRange) {
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46. Disabled:
   // the quick preset's slope is the element-passing tone's rise with speed, not the tire's
-  // noise: B = 53.6 with the face contact and Rayleigh damping (109.1 / 120.6 / 122.5 dB(A)),
-  // 43.7 with the node contact and mass damping, which passed by chance.
+  // noise: B = 51.8 with the steady start and the damped contact (107.2 / 118.0 / 120.1 dB(A)),
+  // 53.6 before them, 43.7 with the node contact and mass damping, which passed by chance.
   const double slope =
       SpeedSlope(OnRoad(50, 0.7).rear_dBA, OnRoad(70, 0.7).rear_dBA, OnRoad(90, 0.7).rear_dBA);
   EXPECT_GE(slope, 27.0);  // Table 2.1's measured range
