@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/timing.hpp"
 #include "io/archive.hpp"
+#include "structure/corotational.hpp"
 #include "structure/damping.hpp"
 #include "structure/shell_model.hpp"
 
@@ -198,13 +199,12 @@ SteadyRollingVelocities SteadyRollingVelocitiesOf(const tire::ShellMesh& mesh,
       const double span = wrap(std::atan2(xa.x(), xa.z()) - std::atan2(xb.x(), xb.z()));
       if (std::abs(span) < 1e-12) continue;  // on the axis (no such node on a tire)
       const Eigen::Vector3d dw = (state.displacement_m[a] - state.displacement_m[b]) / span;
-      const Eigen::Matrix3d& q = state.rotation[n];
-      const Eigen::Matrix3d dq = (state.rotation[a] - state.rotation[b]) / span;
-      const Eigen::Matrix3d spin = dq * q.transpose();  // skew to second order
-      const Eigen::Vector3d axial(0.5 * (spin(2, 1) - spin(1, 2)), 0.5 * (spin(0, 2) - spin(2, 0)),
-                                  0.5 * (spin(1, 0) - spin(0, 1)));
+      // axial(∂Q/∂φ Qᵀ): the rotation from the station behind to the one ahead, per radian.
+      const Eigen::Vector3d turn =
+          structure::RotationVector(state.rotation[a] * state.rotation[b].transpose()) / span;
       v.velocity_m_s[n] = omega_rad_s * dw - omega_rad_s * axis.cross(state.displacement_m[n]);
-      v.angular_velocity_rad_s[n] = omega_rad_s * (q * axis - axis) + omega_rad_s * axial;
+      v.angular_velocity_rad_s[n] =
+          omega_rad_s * (state.rotation[n] * axis - axis) + omega_rad_s * turn;
     }
   }
   return v;
