@@ -12,6 +12,7 @@ tpn_add_module(NAME acoustics
     recorder_archive.cpp
     spectrum.cpp
     spl_map.cpp
+    tones.cpp
     weighting.cpp
   DEPS tpn::core Eigen3::Eigen
   PRIVATE_DEPS fmt::fmt tpn::io)

@@ -6,6 +6,7 @@
 
 #include "acoustics/levels.hpp"
 #include "acoustics/option_checks.hpp"
+#include "acoustics/tones.hpp"
 #include "core/error.hpp"
 
 namespace tpn::acoustics {
@@ -27,13 +28,16 @@ double MeanSquarePa2(std::span<const double> pressure_Pa) {
 }
 
 // Eq 6.1 over the (weighted or Z) band levels whose nominal frequency lies in [fmin, fmax].
-double OverallDb(const std::vector<BandLevel>& bands, bool weighted, double fmin_Hz,
-                 double fmax_Hz) {
+enum class Level { kZ, kWeighted, kBroadbandWeighted };
+
+double OverallDb(const std::vector<BandLevel>& bands, Level which, double fmin_Hz, double fmax_Hz) {
   std::vector<double> levels;
   levels.reserve(bands.size());
   for (const BandLevel& b : bands) {
     if (b.band.nominal_Hz < fmin_Hz || b.band.nominal_Hz > fmax_Hz) continue;
-    levels.push_back(weighted ? b.weighted_dB : b.z_dB);
+    levels.push_back(which == Level::kZ          ? b.z_dB
+                     : which == Level::kWeighted ? b.weighted_dB
+                                                 : b.broadband_weighted_dB);
   }
   return SumLevelsDb(levels);
 }
@@ -55,6 +59,12 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
 
   const std::vector<Band> bands = AnalysedBands(options, sample_rate_Hz);
   const std::vector<double> powers = BandPowersPa2(spectrum, bands);
+  const std::vector<double> broadband =
+      options.separated_tones_Hz.empty()
+          ? powers
+          : BandPowersPa2(
+                WithoutTones(spectrum, options.separated_tones_Hz, options.tone_half_width_bins),
+                bands);
   AnalysisResult r;
   r.weighting = options.weighting;
   r.bands.reserve(bands.size());
@@ -63,14 +73,20 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
     level.band = bands[j];
     level.power_Pa2 = powers[j];
     level.z_dB = LevelFromPowerDb(powers[j]);  // Eq 4.23
-    level.weighted_dB = level.z_dB + WeightingDb(options.weighting, bands[j].mid_Hz);
+    const double weighting_dB = WeightingDb(options.weighting, bands[j].mid_Hz);
+    level.weighted_dB = level.z_dB + weighting_dB;
+    level.broadband_power_Pa2 = broadband[j];
+    level.broadband_weighted_dB = LevelFromPowerDb(broadband[j]) + weighting_dB;
     r.bands.push_back(level);
   }
   constexpr double kAll = std::numeric_limits<double>::infinity();
-  r.overall_weighted_dB = OverallDb(r.bands, true, 0.0, kAll);  // Eq 6.1
-  r.overall_z_dB = OverallDb(r.bands, false, 0.0, kAll);
-  r.band_limited_weighted_dB =
-      OverallDb(r.bands, true, options.band_limited_fmin_Hz, options.band_limited_fmax_Hz);
+  const double lo_Hz = options.band_limited_fmin_Hz, hi_Hz = options.band_limited_fmax_Hz;
+  r.overall_weighted_dB = OverallDb(r.bands, Level::kWeighted, 0.0, kAll);  // Eq 6.1
+  r.overall_z_dB = OverallDb(r.bands, Level::kZ, 0.0, kAll);
+  r.band_limited_weighted_dB = OverallDb(r.bands, Level::kWeighted, lo_Hz, hi_Hz);
+  r.overall_broadband_weighted_dB = OverallDb(r.bands, Level::kBroadbandWeighted, 0.0, kAll);
+  r.band_limited_broadband_weighted_dB =
+      OverallDb(r.bands, Level::kBroadbandWeighted, lo_Hz, hi_Hz);
   r.rms_Pa = std::sqrt(mean_square);
   r.spl_dB = LevelFromPowerDb(mean_square);  // Eq 4.23
   r.df_Hz = spectrum.df_Hz;

@@ -21,6 +21,10 @@ struct AnalysisOptions {
   double band_limited_fmin_Hz = 500.0;
   double band_limited_fmax_Hz = 2500.0;
   WelchOptions welch;
+  // Known tones to separate from the broadband (tones.hpp), e.g. the tire mesh's element-passing
+  // harmonics (DESIGN.md §5 (e)). Empty: the broadband levels equal the levels.
+  std::vector<double> separated_tones_Hz;
+  double tone_half_width_bins = 3.0;  // bins each side of a tone taken as the tone's, > 0
 
   bool IsValid(std::string* why) const;
 };
@@ -30,6 +34,9 @@ struct BandLevel {
   double power_Pa2 = 0;    // band power (mean square)
   double z_dB = 0;         // unweighted band level, Eq 4.23
   double weighted_dB = 0;  // z_dB + weighting at the exact mid-band frequency
+  // The same without the separated tones (AnalysisOptions::separated_tones_Hz).
+  double broadband_power_Pa2 = 0;
+  double broadband_weighted_dB = 0;
 };
 
 struct AnalysisResult {
@@ -38,16 +45,19 @@ struct AnalysisResult {
   double overall_weighted_dB = 0;       // Eq 6.1 over all analysed bands
   double overall_z_dB = 0;              // the same, unweighted
   double band_limited_weighted_dB = 0;  // Eq 6.1 over band_limited_fmin … fmax
-  double rms_Pa = 0;                    // of the whole record, time domain
-  double spl_dB = 0;                    // Eq 4.23 of rms_Pa
+  // The two weighted overall levels without the separated tones.
+  double overall_broadband_weighted_dB = 0;
+  double band_limited_broadband_weighted_dB = 0;
+  double rms_Pa = 0;  // of the whole record, time domain
+  double spl_dB = 0;  // Eq 4.23 of rms_Pa
   double df_Hz = 0;
   std::size_t segment_length = 0;
   std::size_t segments = 0;
   std::size_t samples_used = 0;
 };
 
-// Welch spectrum → bands → levels. Throws core::InputError for invalid options or a record too
-// short for one segment (the caller adds the file name).
+// Welch spectrum → bands → levels, with and without the separated tones. Throws core::InputError
+// for invalid options or a record too short for one segment (the caller adds the file name).
 AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sample_rate_Hz,
                                const AnalysisOptions& options);
 

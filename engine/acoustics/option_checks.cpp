@@ -49,6 +49,14 @@ std::optional<core::InputErrorInfo> CheckAnalysisOptions(const AnalysisOptions& 
         "band_limited_fmax_Hz must be finite and >= band_limited_fmin_Hz",
         fmt::format("{} or more (Hz), e.g. 2500", options.band_limited_fmin_Hz));
   }
+  if (!PositiveFinite(options.tone_half_width_bins)) {
+    return core::ValueError("tone_half_width_bins", options.tone_half_width_bins,
+                            "the half width of a separated tone must be positive and finite",
+                            "> 0 (bins; 3 suits the Hann window)");
+  }
+  for (const double f : options.separated_tones_Hz)
+    if (!PositiveFinite(f))
+      return core::ValueError("separated_tones_Hz", f, "a separated tone's frequency", "> 0 (Hz)");
   return CheckWelchOptions(options.welch);
 }
 

@@ -90,6 +90,15 @@ CoupledRunOptions CoupledRunOptionsFromCase(const core::Case& c) {
   return o;
 }
 
+std::vector<double> ElementPassingTones_Hz(int circumferential_divisions, double omega_rad_s,
+                                           double fmax_Hz) {
+  std::vector<double> tones;
+  const double f = circumferential_divisions * omega_rad_s / (2.0 * std::numbers::pi);
+  for (int k = 1; circumferential_divisions > 0 && f > 0 && k * f <= 1.2 * fmax_Hz && k <= 50; ++k)
+    tones.push_back(k * f);
+  return tones;
+}
+
 CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& options,
                             const AirProgress& progress) {
   const auto start = core::Clock::now();

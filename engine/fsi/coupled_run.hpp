@@ -81,6 +81,13 @@ struct CoupledRunResult {
   double total_s = 0;                    // wall clock
 };
 
+// The element-passing tone of the faceted tire, N·ω/2π for N circumferential divisions, and its
+// harmonics up to 1.2·fmax_Hz (at most 50): a numerical artefact (DESIGN.md §5 (e)) that the
+// spectra mark and the broadband levels leave out (acoustics/tones.hpp). Empty for N ≤ 0 or
+// ω ≤ 0.
+std::vector<double> ElementPassingTones_Hz(int circumferential_divisions, double omega_rad_s,
+                                           double fmax_Hz);
+
 // Throws core::InputError for a case the models refuse (the air's band, a graded mesh, …);
 // core::NumericalError if the structure or the air fails (naming the time and the cause).
 CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& options,

@@ -3,17 +3,20 @@
 // settled and 0.5 recorded: ≈ 30 s a rolling run, ≈ 10 s one in air.
 //
 // What the quick preset can and cannot say. Its 24 stations strike the road at N ω/2π ≈ 224 Hz
-// (70 km/h), and that element-passing tone and its harmonics (DESIGN.md §5 (e)) carry almost all
-// of the level at the microphones: ≈ 121 dB(A) at CPX rear, against the thesis's 88–91 dB(A). So
-// the levels here are the artefact's, and each test checks only a direction the thesis reports,
-// printing tpn's figure, the thesis's and the measured range side by side. Where tpn goes the
-// other way the test is disabled, with the figures in its comment; the standard-preset figures
-// are in the issue-6 note.
+// (70 km/h), and that element-passing tone and its harmonics (DESIGN.md §5 (e)) carry most of the
+// level at the microphones: 118.0 dB(A) at CPX rear, against the thesis's 88–91 dB(A). The tests
+// compare the levels without those tones (acoustics/tones.hpp: the artefact is never counted as
+// physics), and print both. Without them the quick mesh still gives 107.4 dB(A): what is left
+// is the coarse mesh's start and landing, not tire noise either. So each test checks only a
+// direction the thesis reports, printing tpn's figure, the thesis's and the measured range side
+// by side. Where tpn goes the other way the test is disabled, with the figures in its comment;
+// the standard-preset figures are in the README and the issue-6 note.
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -39,15 +42,30 @@ core::Case QuickCase(double speed_kmh, double friction) {
   return c;
 }
 
-Levels LevelsOf(const core::Case& c, const AirRunResult& air) {
+// The levels over the case's band without the element-passing tones (DESIGN.md §5 (e): the
+// mesh's artefact is never counted as physics; acoustics/tones.hpp), and with them.
+struct AllLevels {
+  Levels without_tones, with_tones;
+};
+
+AllLevels LevelsOf(const core::Case& c, const AirRunResult& air,
+                   const std::vector<double>& tones_Hz) {
   acoustics::AnalysisOptions ao;
   ao.fmin_Hz = c.run.fmin_Hz;
   ao.fmax_Hz = c.run.fmax_Hz;
+  ao.separated_tones_Hz = tones_Hz;
   const auto analyses = acoustics::AnalyseProbes(*air.recorder, ao);
-  Levels l;
+  AllLevels l;
   for (std::size_t p = 0; p < analyses.size(); ++p) {
-    if (air.probes[p].name == "cpx_rear") l.rear_dBA = analyses[p].overall_weighted_dB;
-    if (air.probes[p].name == "cpx_front") l.front_dBA = analyses[p].overall_weighted_dB;
+    const acoustics::AnalysisResult& a = analyses[p];
+    if (air.probes[p].name == "cpx_rear") {
+      l.without_tones.rear_dBA = a.overall_broadband_weighted_dB;
+      l.with_tones.rear_dBA = a.overall_weighted_dB;
+    }
+    if (air.probes[p].name == "cpx_front") {
+      l.without_tones.front_dBA = a.overall_broadband_weighted_dB;
+      l.with_tones.front_dBA = a.overall_weighted_dB;
+    }
   }
   return l;
 }
@@ -63,10 +81,15 @@ const Levels& OnRoad(double speed_kmh, double friction) {
   o.revolutions = 0.5;
   o.progress_interval_s = 1e9;
   const CoupledRunResult r = RunCoupled(c, o);
-  const Levels l = LevelsOf(c, r.air);
-  fmt::print("on the road, {:.0f} km/h, μ = {:g}: CPX rear {:.1f} dB(A), front {:.1f} dB(A)\n",
-             speed_kmh, friction, l.rear_dBA, l.front_dBA);
-  return cache.emplace(key, l).first->second;
+  const AllLevels l = LevelsOf(c, r.air,
+                               ElementPassingTones_Hz(r.circumferential_divisions,
+                                                      r.rolling.mean_omega_rad_s, c.run.fmax_Hz));
+  fmt::print(
+      "on the road, {:.0f} km/h, μ = {:g}: without the element-passing tones CPX rear {:.1f} "
+      "dB(A), front {:.1f} dB(A); with them {:.1f} and {:.1f} dB(A)\n",
+      speed_kmh, friction, l.without_tones.rear_dBA, l.without_tones.front_dBA,
+      l.with_tones.rear_dBA, l.with_tones.front_dBA);
+  return cache.emplace(key, l.without_tones).first->second;
 }
 
 const Levels& InAir(double speed_kmh) {
@@ -80,7 +103,8 @@ const Levels& InAir(double speed_kmh) {
   o.revolutions = 0.5;
   o.progress_interval_s = 1e9;
   const AirRunResult r = RunAir(c, o);
-  const Levels l = LevelsOf(c, r);
+  // In air nothing strikes the road: no element-passing tone is taken out.
+  const Levels l = LevelsOf(c, r, {}).without_tones;
   fmt::print("in air, {:.0f} km/h: CPX rear {:.1f} dB(A), front {:.1f} dB(A)\n", speed_kmh,
              l.rear_dBA, l.front_dBA);
   return cache.emplace(speed_kmh, l).first->second;
@@ -108,13 +132,13 @@ TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
   EXPECT_GT(l90, l70);
 }
 
-TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
+TEST(NoiseValidation, DISABLED_FrictionMakesTheRollingTireLouder) {
   // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB).
-  // Checked: louder with friction at CPX rear. With the steady start and the damped contact
-  // (contact/rolling.hpp) the quick preset gives 118.0 against 117.8 dB(A): +0.2 dB, a twentieth
-  // of the thesis's (it was −0.4 dB before them and disabled; +0.8 dB with the node contact and
-  // mass damping). The thesis finds the friction in the band above 1200 Hz and none below
-  // 800 Hz (§5.4), and the quick band stops at 1000 Hz: this preset hardly sees it.
+  // Checked: louder with friction at CPX rear. Disabled: without the element-passing tones the
+  // quick preset gives 107.4 against 109.5 dB(A), −2.1 dB (with them 118.0 against 117.8, the
+  // +0.2 dB that passed one stop: the tone's, not friction's). The thesis finds the friction in
+  // the band above 1200 Hz and none below 800 Hz (§5.4), and the quick band stops at 1000 Hz:
+  // this preset cannot see it.
   const double with = OnRoad(70, 0.7).rear_dBA, without = OnRoad(70, 0.0).rear_dBA;
   fmt::print(
       "μ = 0.7 vs 0, 70 km/h, CPX rear: tpn {:.1f} vs {:.1f} dB(A) ({:+.1f} dB) | thesis 91 vs "
@@ -125,11 +149,9 @@ TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
 
 TEST(NoiseValidation, DISABLED_WithFrictionTheTireIsLouderAheadThanBehind) {
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. tpn on the quick
-  // preset: CPX front 114.9 against rear 118.0 dB(A) with the steady start and the damped
-  // contact (119.4 against 120.6 before them; one-way, 0.25 + 0.5 revolutions; 124.0 against
-  // 125.8 with the node contact and mass damping, 0.25 + 0.1): behind is louder. Both are
-  // the element-passing tone's, which the tread radiates as it leaves the patch at the trailing
-  // edge; disabled until that artefact is gone.
+  // preset (one-way, 0.25 + 0.5 revolutions): without the element-passing tones CPX front 106.6
+  // against rear 107.4 dB(A); with them 114.9 against 118.0 (119.4 against 120.6 before the
+  // steady start and the damped contact). Behind is louder; disabled.
   const Levels& l = OnRoad(70, 0.7);
   fmt::print(
       "μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
@@ -170,9 +192,9 @@ TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeed) {
 
 TEST(NoiseValidation, DISABLED_OnTheRoadTheSpeedSlopeIsInTheMeasuredRange) {
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46. Disabled:
-  // the quick preset's slope is the element-passing tone's rise with speed, not the tire's
-  // noise: B = 51.8 with the steady start and the damped contact (107.2 / 118.0 / 120.1 dB(A)),
-  // 53.6 before them, 43.7 with the node contact and mass damping, which passed by chance.
+  // without the element-passing tones the quick preset gives 81.7 / 107.4 / 116.4 dB(A) at
+  // 50 / 70 / 90 km/h, B = 137.9 (with them 107.2 / 118.0 / 120.1, B = 51.8): the coarse
+  // mesh's landing grows far faster with speed than tire noise does.
   const double slope =
       SpeedSlope(OnRoad(50, 0.7).rear_dBA, OnRoad(70, 0.7).rear_dBA, OnRoad(90, 0.7).rear_dBA);
   EXPECT_GE(slope, 27.0);  // Table 2.1's measured range

@@ -3,8 +3,9 @@ tpn_add_gtest(NAME verification_acoustics
   SOURCES
     acoustics_parseval_test.cpp
     acoustics_tone_test.cpp
+    acoustics_tone_separation_test.cpp
     acoustics_white_noise_test.cpp
-  DEPS tpn::acoustics
+  DEPS tpn::acoustics tpn::core
   LABELS verification)
 # Explicit dynamics of the whole quick tire: rigid spin (angular momentum), prescribed hub.
 tpn_add_gtest(NAME verification_explicit

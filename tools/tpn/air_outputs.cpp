@@ -4,6 +4,7 @@
 
 #include "acoustics/probes.hpp"
 #include "acoustics/spl_map.hpp"
+#include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtk.hpp"
@@ -33,17 +34,30 @@ io::VtrGrid AirField(const fsi::AirSnapshot& s) {
 
 }  // namespace
 
-std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r) {
+std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, double fmax_Hz) {
+  std::vector<MarkedTone> tones;
+  int k = 0;
+  for (const double f : fsi::ElementPassingTones_Hz(stations, omega_rad_s, fmax_Hz))
+    tones.push_back({f, fmt::format("element passing ×{}", ++k)});
+  return tones;
+}
+
+std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
+                                                  const std::vector<MarkedTone>& tones) {
   acoustics::AnalysisOptions ao;
   ao.fmin_Hz = c.run.fmin_Hz;
   ao.fmax_Hz = c.run.fmax_Hz;
+  for (const MarkedTone& t : tones) ao.separated_tones_Hz.push_back(t.frequency_Hz);
   return acoustics::AnalyseProbes(*r.recorder, ao);
 }
 
 std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
                        const std::vector<MarkedTone>& tones) {
   std::vector<std::string> header = {"microphone", "band_Hz", "power_Pa2", "level_dB", "level_dBA"};
-  if (!tones.empty()) header.emplace_back("artefact");
+  if (!tones.empty()) {
+    header.emplace_back("level_dBA_without_tones");
+    header.emplace_back("artefact");
+  }
   std::vector<std::vector<std::string>> rows;
   for (std::size_t p = 0; p < a.size(); ++p)
     for (const auto& b : a[p].bands) {
@@ -52,6 +66,7 @@ std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::
                                       fmt::format("{:.2f}", b.z_dB),
                                       fmt::format("{:.2f}", b.weighted_dB)};
       if (!tones.empty()) {
+        row.push_back(fmt::format("{:.2f}", b.broadband_weighted_dB));
         std::string marks;
         for (const auto& t : tones)
           if (t.frequency_Hz >= b.band.lower_Hz && t.frequency_Hz < b.band.upper_Hz)
@@ -112,11 +127,18 @@ nlohmann::json AirJson(const fsi::AirRunResult& r) {
           {"revolution_s", r.revolution_s}};
 }
 
-void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a) {
-  fmt::print("\n  microphone                 dB(A)  dB(A) 500–2500 Hz\n");
-  for (std::size_t p = 0; p < a.size(); ++p)
-    fmt::print("  {:24} {:7.1f}  {:7.1f}\n", r.probes[p].name, a[p].overall_weighted_dB,
+void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                 bool with_tones) {
+  fmt::print("\n  microphone                 dB(A)  dB(A) 500–2500 Hz{}\n",
+             with_tones ? "   without the element-passing tones: dB(A), 500–2500 Hz" : "");
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    fmt::print("  {:24} {:7.1f}  {:7.1f}", r.probes[p].name, a[p].overall_weighted_dB,
                a[p].band_limited_weighted_dB);
+    if (with_tones)
+      fmt::print("           {:7.1f}  {:7.1f}", a[p].overall_broadband_weighted_dB,
+                 a[p].band_limited_broadband_weighted_dB);
+    fmt::print("\n");
+  }
 }
 
 }  // namespace tpn::cli

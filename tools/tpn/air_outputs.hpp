@@ -13,15 +13,24 @@
 
 namespace tpn::cli {
 
-// Every microphone's record through the case's band (run.fmin_Hz … run.fmax_Hz).
-std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r);
-
-// spectra.csv: microphone, band_Hz, power_Pa2, level_dB, level_dBA and, when tones are given,
-// a column `artefact` naming the tones (e.g. "element passing ×2") that fall in the band.
+// A tone of the mesh marked in spectra.csv and separated from the broadband levels.
 struct MarkedTone {
   double frequency_Hz = 0;
   std::string name;
 };
+
+// The element-passing tone and its harmonics (fsi::ElementPassingTones_Hz), named "element
+// passing ×k".
+std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, double fmax_Hz);
+
+// Every microphone's record through the case's band (run.fmin_Hz … run.fmax_Hz), the tones
+// separated from the broadband levels (acoustics/tones.hpp).
+std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
+                                                  const std::vector<MarkedTone>& tones = {});
+
+// spectra.csv: microphone, band_Hz, power_Pa2, level_dB, level_dBA and, when tones are given,
+// level_dBA_without_tones (the band's broadband) and a column `artefact` naming the tones (e.g.
+// "element passing ×2") that fall in the band.
 std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
                        const std::vector<MarkedTone>& tones = {});
 
@@ -37,7 +46,8 @@ void WriteAirFiles(const std::filesystem::path& out, const core::Case& c,
 nlohmann::json RegridsJson(const fsi::AirRunResult& r);
 nlohmann::json AirJson(const fsi::AirRunResult& r);
 
-// The table of levels printed at the end of a run.
-void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a);
+// The table of levels printed at the end of a run (with the broadband's when there are tones).
+void PrintLevels(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,
+                 bool with_tones = false);
 
 }  // namespace tpn::cli

@@ -101,9 +101,11 @@ void AppendLevels(const RunOutputs& r, Out out) {
   fmt::format_to(out,
                  "<section id=\"levels\">\n<h2>Levels at the microphones</h2>\n<table>\n<thead><tr>"
                  "<th>microphone</th><th>x, y, z (mm)</th><th>dB(A), {}</th>"
-                 "<th>dB(A), 500–2500 Hz{}</th><th>dB(A), {} without marked bands</th></tr>"
+                 "<th>dB(A), 500–2500 Hz{}</th><th>dB(A), 500–2500 Hz{} without the "
+                 "element-passing tones</th><th>dB(A), {} without marked bands</th></tr>"
                  "</thead>\n<tbody>\n",
-                 Escape(band), partial.empty() ? "" : "*", Escape(band));
+                 Escape(band), partial.empty() ? "" : "*", partial.empty() ? "" : "*",
+                 Escape(band));
   for (std::size_t m = 0; m < r.microphones.size(); ++m) {
     const auto& mic = r.microphones[m];
     std::size_t s = 0;
@@ -111,9 +113,10 @@ void AppendLevels(const RunOutputs& r, Out out) {
     fmt::format_to(out,
                    "<tr><td>{}</td><td class=\"num\">{:.0f}, {:.0f}, {:.0f}</td>"
                    "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                   "</tr>\n",
+                   "<td class=\"num\">{}</td></tr>\n",
                    Escape(mic.name), mic.position_mm[0], mic.position_mm[1], mic.position_mm[2],
                    Dba(mic.overall_dBA), Dba(mic.overall_500_2500Hz_dBA),
+                   Dba(mic.overall_500_2500Hz_without_tones_dBA),
                    Dba(report::SumOfBands_dBA(r.spectra, s, true)));
   }
   fmt::format_to(out, "</tbody>\n</table>\n{}", partial);
@@ -122,8 +125,11 @@ void AppendLevels(const RunOutputs& r, Out out) {
       out,
       "<p class=\"note\">The faceted tire mesh makes a tone at N·f<sub>rot</sub>{} and its "
       "harmonics (the element-passing tone). It is a numerical artefact, not tire noise; the "
-      "overall levels above include it. The last column sums the bands without the ones that "
-      "hold these tones (and whatever else falls in them); the spectra below mark them.</p>\n"
+      "first two levels include it. The third takes its lines out of the spectrum and keeps the "
+      "broadband under them (the mean of the lines beside each tone, as tonal assessments do: "
+      "ISO 1996-2 Annex J); that is the level to compare with measurements. The last column sums "
+      "the bands without the ones that hold these tones (and whatever else falls in them); the "
+      "spectra below mark them.</p>\n"
       "</section>\n",
       tone != nullptr ? fmt::format(" = {} Hz", Escape(Text(*tone))) : "");
 }

@@ -75,6 +75,9 @@ std::vector<MicrophoneLevels> Microphones(const fs::path& file,
     m.name = name;
     m.overall_dBA = RequireNumber(file, summary, key + ".overall_dBA");
     m.overall_500_2500Hz_dBA = RequireNumber(file, summary, key + ".overall_dBA_500_2500Hz");
+    if (mic.contains("overall_dBA_500_2500Hz_without_tones"))
+      m.overall_500_2500Hz_without_tones_dBA =
+          RequireNumber(file, summary, key + ".overall_dBA_500_2500Hz_without_tones");
     const auto& p = Require(file, summary, key + ".position_mm", nlohmann::json::value_t::array);
     if (p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
       Reject(file, key + ".position_mm", "is not three numbers", "[x, y, z] in mm");

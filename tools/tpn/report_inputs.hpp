@@ -5,6 +5,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,8 +16,10 @@ namespace tpn::cli::report {
 // One microphone of summary.json.
 struct MicrophoneLevels {
   std::string name;
-  double overall_dBA = 0;               // the case's whole band (run.fmin_Hz … run.fmax_Hz)
-  double overall_500_2500Hz_dBA = 0;    // the band the thesis reports
+  double overall_dBA = 0;             // the case's whole band (run.fmin_Hz … run.fmax_Hz)
+  double overall_500_2500Hz_dBA = 0;  // the band the thesis reports
+  // The same without the element-passing tones (NaN in a summary from before tpn had them).
+  double overall_500_2500Hz_without_tones_dBA = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 3> position_mm{};  // axle frame: x forward, y lateral, z above the road
 };
 

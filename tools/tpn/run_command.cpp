@@ -116,15 +116,6 @@ RunArgs ResumedArgs(const RunArgs& given) {
   return a;
 }
 
-// Harmonics of the element-passing tone N ω/2π up to the top of the band.
-std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, double fmax_Hz) {
-  std::vector<MarkedTone> tones;
-  const double f = stations * omega_rad_s / (2.0 * std::numbers::pi);
-  for (int k = 1; f > 0 && k * f <= fmax_Hz * 1.2 && k <= 50; ++k)
-    tones.push_back({k * f, fmt::format("element passing ×{}", k)});
-  return tones;
-}
-
 // The band the quick preset's 30 000 air cells carry at 10 cells per wavelength (≈ 1.1 kHz
 // around the standard tire): `--preset quick` on a case made for a finer grid lowers its fmax
 // to this, saying so, rather than refusing to run.
@@ -208,11 +199,11 @@ int RunRunCommand(const RunArgs& given) {
     coupled = fsi::RunCoupled(c, o, say);
   }
   const fsi::AirRunResult& air = coupled ? coupled->air : in_air_result;
-  const auto analyses = AnalyseAir(c, air);
   const int stations = coupled ? coupled->circumferential_divisions : 0;
   const auto tones =
       coupled ? ElementPassingTones(stations, coupled->rolling.mean_omega_rad_s, c.run.fmax_Hz)
               : std::vector<MarkedTone>{};
+  const auto analyses = AnalyseAir(c, air, tones);
 
   io::CreateOutputDirectory(out);
   WriteAirFiles(
@@ -245,6 +236,10 @@ int RunRunCommand(const RunArgs& given) {
     mics[air.probes[p].name] = {
         {"overall_dBA", analyses[p].overall_weighted_dB},
         {"overall_dBA_500_2500Hz", analyses[p].band_limited_weighted_dB},
+        // The same without the element-passing tones (DESIGN.md §5 (e): the mesh's artefact,
+        // never counted as physics); equal to the above when there are none.
+        {"overall_dBA_without_tones", analyses[p].overall_broadband_weighted_dB},
+        {"overall_dBA_500_2500Hz_without_tones", analyses[p].band_limited_broadband_weighted_dB},
         {"spl_dB", analyses[p].spl_dB},
         {"position_mm",
          {1e3 * air.probes[p].position_m.x(), 1e3 * air.probes[p].position_m.y(),
@@ -296,11 +291,11 @@ int RunRunCommand(const RunArgs& given) {
   std::error_code ignored;  // a checkpoint left behind costs disk space only
   std::filesystem::remove(out / std::string(fsi::kCheckpointFileName), ignored);
 
-  PrintLevels(air, analyses);
+  PrintLevels(air, analyses, !tones.empty());
   if (!tones.empty())
     fmt::print(
-        "\nelement passing at {:.0f} Hz and harmonics (a mesh artefact, marked in "
-        "spectra.csv)\n",
+        "\nelement passing at {:.0f} Hz and harmonics: a mesh artefact, marked in spectra.csv "
+        "and left out of the levels without the tones\n",
         tones.front().frequency_Hz);
   fmt::print(
       "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "

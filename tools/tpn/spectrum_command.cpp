@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
 
 #include "acoustics/analysis.hpp"
 #include "acoustics/levels.hpp"
@@ -31,6 +33,7 @@ struct SpectrumArgs {
   std::optional<double> temperature_C;
   double k_dB_per_C = 0.0;
   bool plot = false;
+  std::vector<double> tones_Hz;  // separated from the broadband levels (acoustics/tones.hpp)
 };
 
 // Temperature correction (Eq 2.2) as a level offset; 0 when no temperature was given.
@@ -77,7 +80,8 @@ nlohmann::ordered_json Summary(const SpectrumArgs& a, const io::PressureRecord& 
                  {"welch_segment", r.segment_length},
                  {"temperature_C", a.temperature_C ? nlohmann::ordered_json(*a.temperature_C)
                                                    : nlohmann::ordered_json()},
-                 {"k_dB_per_C", a.k_dB_per_C}};
+                 {"k_dB_per_C", a.k_dB_per_C},
+                 {"tones_Hz", a.tones_Hz}};
   j["record"] = {{"samples", rec.pressure_Pa.size()},
                  {"sample_rate_Hz", rec.sample_rate_Hz},
                  {"duration_s", static_cast<double>(rec.pressure_Pa.size()) / rec.sample_rate_Hz},
@@ -93,6 +97,11 @@ nlohmann::ordered_json Summary(const SpectrumArgs& a, const io::PressureRecord& 
                  {"overall_Z_dB", r.overall_z_dB + offset_dB},
                  {"overall_500_2500Hz_" + w + "_dB", r.band_limited_weighted_dB + offset_dB},
                  {"temperature_correction_dB", offset_dB}};
+  if (!a.tones_Hz.empty()) {
+    j["levels"]["overall_" + w + "_dB_without_tones"] = r.overall_broadband_weighted_dB + offset_dB;
+    j["levels"]["overall_500_2500Hz_" + w + "_dB_without_tones"] =
+        r.band_limited_broadband_weighted_dB + offset_dB;
+  }
   return j;
 }
 
@@ -138,6 +147,7 @@ int RunSpectrum(const SpectrumArgs& a) {
   options.fmin_Hz = a.fmin_Hz;
   options.fmax_Hz = a.fmax_Hz;
   options.welch.segment_length = a.welch_segment;
+  options.separated_tones_Hz = a.tones_Hz;
   acoustics::AnalysisResult result;
   try {
     result = acoustics::AnalysePressure(record.pressure_Pa, record.sample_rate_Hz, options);
@@ -172,6 +182,11 @@ int RunSpectrum(const SpectrumArgs& a) {
       "overall L_{0}: {1:.1f} dB({0})   500–2500 Hz: {2:.1f} dB({0})   unweighted: {3:.1f} dB\n", w,
       result.overall_weighted_dB + offset, result.band_limited_weighted_dB + offset,
       result.overall_z_dB + offset);
+  if (!a.tones_Hz.empty())
+    fmt::print(
+        "without the tones (--tones): overall {1:.1f} dB({0})   500–2500 Hz: {2:.1f} dB({0})\n", w,
+        result.overall_broadband_weighted_dB + offset,
+        result.band_limited_broadband_weighted_dB + offset);
   fmt::print("wrote {}/spectra.csv, summary.json{}\n", out.string(),
              a.plot ? ", spectrum.svg" : "");
   return 0;
@@ -212,6 +227,12 @@ Runner AddSpectrumCommand(CLI::App& app) {
   cmd->add_option("--k-dB-per-C", a->k_dB_per_C, "Temperature coefficient K of Eq 2.2 (dB/°C)")
       ->capture_default_str();
   cmd->add_flag("--plot", a->plot, "Also write spectrum.svg");
+  cmd->add_option("--tones", a->tones_Hz,
+                  "Known tones (Hz, comma-separated) to separate from the broadband: their\n"
+                  "lines (±3 bins) take the mean of the bins beside them, and the levels\n"
+                  "without them are printed too (e.g. a tire mesh's element-passing tones)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->footer(
       "Examples:\n"
       "  tpn spectrum data/records/cpx_like_70kmh.csv --plot\n"

@@ -147,6 +147,25 @@ TEST(TpnCli, SpectrumOfAToneGivesItsLevelAndWritesOutputs) {
   EXPECT_EQ(summary["record"]["samples"].get<int>(), 48000);
 }
 
+TEST(TpnCli, SpectrumSeparatesGivenTones) {
+  // A 1 Pa rms tone at 1 kHz alone: without it (--tones 1000) only the Hann window's sidelobes
+  // in its flanks are left, more than 25 dB down (acoustics_tone_separation_test.cpp).
+  Scratch s("spectrum_tones");
+  s.Write("tone.csv", ToneCsv(1.0));
+  const CommandResult run = Tpn("spectrum tone.csv --tones 1000 --out out", s.dir());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("without the tones (--tones): overall"), std::string::npos) << run.out;
+  std::ifstream in(s.dir() / "out/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_LT(summary["levels"]["overall_A_dB_without_tones"].get<double>(),
+            summary["levels"]["overall_A_dB"].get<double>() - 25.0);
+  EXPECT_EQ(summary["inputs"]["tones_Hz"][0].get<double>(), 1000.0);
+  const CommandResult bad = Tpn("spectrum tone.csv --tones 1000,-5 --out bad", s.dir());
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("--tones"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "bad"));
+}
+
 TEST(TpnCli, SpectrumDefaultsToResultsUnderTheWorkingDirectory) {
   Scratch s("spectrum_default_out");
   s.Write("mic.csv", ToneCsv(0.1));
@@ -316,7 +335,14 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   std::ifstream spectra(s.dir() / "one/spectra.csv");
   std::string header, line;
   std::getline(spectra, header);
-  EXPECT_EQ(header, "microphone,band_Hz,power_Pa2,level_dB,level_dBA,artefact");
+  EXPECT_EQ(header,
+            "microphone,band_Hz,power_Pa2,level_dB,level_dBA,level_dBA_without_tones,artefact");
+  // Without the element-passing tones (acoustics/tones.hpp) the level can only be lower, and
+  // the quick mesh's 224 Hz tone and harmonics are most of it (quick, 0.25 + 0.05 rev).
+  const auto& rear = summary["microphones"]["cpx_rear"];
+  EXPECT_LT(rear["overall_dBA_without_tones"].get<double>(), rear["overall_dBA"].get<double>());
+  EXPECT_LE(rear["overall_dBA_500_2500Hz_without_tones"].get<double>(),
+            rear["overall_dBA_500_2500Hz"].get<double>() + 1e-9);
   bool marked = false;
   while (std::getline(spectra, line))
     marked = marked || (line.rfind("cpx_rear," + band + ",", 0) == 0 &&

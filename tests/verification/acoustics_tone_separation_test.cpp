@@ -1,0 +1,148 @@
+// Tones separated from the broadband (acoustics/tones.hpp): white noise, whose band levels are
+// known (σ²·bandwidth/(f_s/2)), under a tone and two harmonics 20 dB above it. Taking the tones
+// out must give back the noise's levels, and a tone alone must all but vanish.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "acoustics/analysis.hpp"
+#include "acoustics/levels.hpp"
+#include "acoustics/spectrum.hpp"
+#include "acoustics/tones.hpp"
+#include "core/error.hpp"
+
+namespace tpn::acoustics {
+namespace {
+
+// Zero-mean uniform noise of variance σ² (as in acoustics_white_noise_test.cpp).
+std::vector<double> WhiteNoise(std::size_t n, double sigma, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  std::vector<double> p(n);
+  const double scale = sigma * std::sqrt(3.0);
+  for (double& v : p) v = scale * (2.0 * static_cast<double>(gen() >> 11) * 0x1.0p-53 - 1.0);
+  return p;
+}
+
+// Tones at k·f0, k = 1 … 3, each of mean square `power_Pa2`, added to p.
+void AddHarmonics(std::vector<double>& p, double fs, double f0, double power_Pa2) {
+  const double amplitude = std::sqrt(2.0 * power_Pa2);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double t = static_cast<double>(i) / fs;
+    for (int k = 1; k <= 3; ++k)
+      p[i] += amplitude * std::sin(2.0 * std::numbers::pi * k * f0 * t + k);
+  }
+}
+
+constexpr double kFs = 24000.0;
+constexpr double kSigma = 0.1;
+constexpr double kF0 = 743.3;  // the standard mesh's element passing at 70 km/h, off any bin
+
+// The band power of white noise, σ²·(f2 − f1)/(f_s/2).
+double NoiseBandPowerPa2(const Band& b) {
+  return kSigma * kSigma * (b.upper_Hz - b.lower_Hz) / (kFs / 2);
+}
+
+TEST(ToneSeparation, LongRecordGivesBackTheNoiseUnderTheTones) {
+  // 100 s, Welch with df ≤ 1 Hz: the noise's band levels to ≈ 0.1 dB (acoustics_white_noise).
+  std::vector<double> p = WhiteNoise(static_cast<std::size_t>(100 * kFs), kSigma, 11u);
+  AnalysisOptions o;
+  o.weighting = Weighting::kZ;
+  o.fmin_Hz = 500.0;
+  o.fmax_Hz = 2500.0;
+  const Band b800 = ThirdOctaveBands(800, 800).front();
+  // Each tone 20 dB above the noise of the 800 Hz band.
+  AddHarmonics(p, kFs, kF0, 100.0 * NoiseBandPowerPa2(b800));
+  o.separated_tones_Hz = {kF0, 2 * kF0, 3 * kF0};
+  const AnalysisResult r = AnalysePressure(p, kFs, o);
+  for (const BandLevel& b : r.bands) {
+    const double noise_dB = LevelFromPowerDb(NoiseBandPowerPa2(b.band));
+    // Without the tones: the noise's level; tolerance 0.3 dB (the white-noise test's, which
+    // holds the band estimate's own scatter).
+    EXPECT_NEAR(LevelFromPowerDb(b.broadband_power_Pa2), noise_dB, 0.3) << b.band.Label() << " Hz";
+  }
+  // The bands holding a tone are ≈ 20 dB louder with it (800, 1600, 2000 Hz bands).
+  for (const double f : {kF0, 2 * kF0, 3 * kF0}) {
+    for (const BandLevel& b : r.bands) {
+      if (f >= b.band.lower_Hz && f < b.band.upper_Hz) {
+        EXPECT_GT(b.z_dB - LevelFromPowerDb(b.broadband_power_Pa2), 15.0) << b.band.Label();
+      }
+    }
+  }
+}
+
+TEST(ToneSeparation, ShortRecordLikeARunKeepsTheBroadbandWithinTwoDecibels) {
+  // What `tpn run` analyses: half a revolution at 70 km/h, 0.05 s, one Hann segment of 1024
+  // samples (df = 23.4 Hz at 24 kHz), so a tone's ±3 bins take 140 Hz of the 185 Hz wide 800 Hz
+  // band. The same noise is analysed with and without the tones; the broadband must agree with
+  // the noise alone within 2 dB in every band (one segment: a band of ~8 bins scatters by
+  // ±1.5 dB about its mean, and the flanks stand in for most of the band).
+  const std::size_t n = static_cast<std::size_t>(0.05 * kFs);
+  const std::vector<double> noise = WhiteNoise(n, kSigma, 5u);
+  std::vector<double> p = noise;
+  const Band b800 = ThirdOctaveBands(800, 800).front();
+  AddHarmonics(p, kFs, kF0, 100.0 * NoiseBandPowerPa2(b800));
+  AnalysisOptions o;
+  o.weighting = Weighting::kZ;
+  o.fmin_Hz = 500.0;
+  o.fmax_Hz = 2500.0;
+  const AnalysisResult alone = AnalysePressure(noise, kFs, o);
+  o.separated_tones_Hz = {kF0, 2 * kF0, 3 * kF0};
+  const AnalysisResult with = AnalysePressure(p, kFs, o);
+  ASSERT_EQ(alone.bands.size(), with.bands.size());
+  for (std::size_t j = 0; j < with.bands.size(); ++j)
+    EXPECT_NEAR(LevelFromPowerDb(with.bands[j].broadband_power_Pa2), alone.bands[j].z_dB, 2.0)
+        << with.bands[j].band.Label() << " Hz";
+  // The overall 500–2500 Hz level: within 1 dB of the noise's (the tones add 13 dB to it).
+  EXPECT_NEAR(with.band_limited_broadband_weighted_dB, alone.band_limited_weighted_dB, 1.0);
+  EXPECT_GT(with.band_limited_weighted_dB - alone.band_limited_weighted_dB, 10.0);
+}
+
+TEST(ToneSeparation, ATonesAloneAllButVanish) {
+  // A pure tone and its harmonics, no noise, one Hann segment: what is left is the window's
+  // sidelobes in the flanks, ≥ 25 dB under the tone (Hann: −31 dB first sidelobe).
+  std::vector<double> p(static_cast<std::size_t>(0.05 * kFs), 0.0);
+  AddHarmonics(p, kFs, kF0, 1.0);
+  AnalysisOptions o;
+  o.weighting = Weighting::kZ;
+  o.fmin_Hz = 500.0;
+  o.fmax_Hz = 2500.0;
+  o.separated_tones_Hz = {kF0, 2 * kF0, 3 * kF0};
+  const AnalysisResult r = AnalysePressure(p, kFs, o);
+  EXPECT_NEAR(r.overall_z_dB, LevelFromPowerDb(3.0), 0.5);  // three tones of 1 Pa² each
+  EXPECT_LT(r.overall_broadband_weighted_dB, r.overall_z_dB - 25.0);
+}
+
+TEST(ToneSeparation, LeavesBinsAwayFromTheTonesAndRefusesBadInput) {
+  Spectrum s;
+  s.df_Hz = 10.0;
+  s.bin_power_Pa2.assign(101, 1.0);  // 0 … 1000 Hz
+  s.bin_power_Pa2[50] = 1e4;         // a line at 500 Hz
+  s.bin_power_Pa2[49] = s.bin_power_Pa2[51] = 1e3;
+  const Spectrum out = WithoutTones(s, std::vector<double>{500.0, 5000.0});  // 5 kHz: above Nyquist
+  for (std::size_t k = 0; k < out.bin_power_Pa2.size(); ++k)
+    EXPECT_DOUBLE_EQ(out.bin_power_Pa2[k], 1.0) << "bin " << k;  // flanks are all 1
+  EXPECT_THROW(WithoutTones(s, std::vector<double>{500.0}, 0.0), std::invalid_argument);
+  EXPECT_THROW(WithoutTones(s, std::vector<double>{-1.0}), std::invalid_argument);
+  // Two tones closer than their widths share no flank bins with each other's lines.
+  Spectrum two = s;
+  two.bin_power_Pa2[53] = 1e4;
+  const Spectrum both = WithoutTones(two, std::vector<double>{500.0, 530.0});
+  for (std::size_t k = 45; k <= 58; ++k) EXPECT_DOUBLE_EQ(both.bin_power_Pa2[k], 1.0) << k;
+  AnalysisOptions bad;
+  bad.tone_half_width_bins = -1.0;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("tone_half_width_bins"), std::string::npos) << why;
+  bad = AnalysisOptions{};
+  bad.separated_tones_Hz = {NAN};
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_THROW(AnalysePressure(std::vector<double>(4096, 0.0), kFs, bad), core::InputError);
+}
+
+}  // namespace
+}  // namespace tpn::acoustics
