@@ -263,19 +263,36 @@ void TransferAirState(const fluid::Solver& from, fluid::Solver& to) {
   fields.push_back(chi);
   std::vector<std::span<const double>> spans(fields.begin(), fields.end());
   const auto out = remesh::TransferFields(ToTensorGrid(a), spans, ToTensorGrid(b));
+  // The fluid part again with piecewise-constant cells: every weight is then ≥ 0, so a new
+  // cell's ρχ/χ is an average of old fluid cells' ρ, positive and within their range. The
+  // central slopes of the pass above overshoot at the body's edge (χ jumps 0 → 1), and their
+  // ratio in a cell with a small fluid part can take any value: one regrid on the quick case at
+  // 50 km/h put ρ < 0 next to the wheel three steps later.
+  const std::vector<std::span<const double>> weighted(spans.begin() + 4, spans.end());
+  remesh::TransferOptions constant;
+  constant.slope = remesh::Slope::kNone;
+  const auto bounded = remesh::TransferFields(ToTensorGrid(a), weighted, ToTensorGrid(b), constant);
   auto& s = to.mutable_state();
   std::array<std::vector<double>*, 4> dst = {&s.density_kg_m3, &s.momentum_kg_m2_s[0],
                                              &s.momentum_kg_m2_s[1], &s.momentum_kg_m2_s[2]};
   const int nx = b.Cells(0), ny = b.Cells(1), nz = b.Cells(2);
-  const std::vector<double>& chi_new = out[8];
+  const std::vector<double>& chi_central = out[8];
+  const std::vector<double>& chi_fluid = bounded[4];
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const auto c = static_cast<std::size_t>(i + nx * (j + ny * k));
-        // Wholly inside the old body: its state as it was (the new body's ghost fill follows).
-        const bool fluid_part = chi_new[c] > 1e-9;
-        for (std::size_t f = 0; f < 4; ++f)
-          (*dst[f])[b.Index(i, j, k)] = fluid_part ? out[f + 4][c] / chi_new[c] : out[f][c];
+        const auto target = b.Index(i, j, k);
+        if (chi_fluid[c] <= 1e-9) {
+          // Wholly inside the old body: its state as it was (the new body's ghost fill follows).
+          for (std::size_t f = 0; f < 4; ++f) (*dst[f])[target] = out[f][c];
+        } else if (chi_fluid[c] >= 1.0 - 1e-12 && std::abs(chi_central[c] - 1.0) <= 1e-12) {
+          // In the fluid, its slopes too: the second-order transfer.
+          for (std::size_t f = 0; f < 4; ++f) (*dst[f])[target] = out[f + 4][c] / chi_central[c];
+        } else {
+          // Across the old body's surface: the mean of its fluid part.
+          for (std::size_t f = 0; f < 4; ++f) (*dst[f])[target] = bounded[f][c] / chi_fluid[c];
+        }
       }
   to.SetTime(from.Time_s());
   to.FillGhosts(to.mutable_state(), to.Time_s());

@@ -2,7 +2,9 @@
 // state between grids.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 #include "fluid/immersed.hpp"
@@ -159,6 +161,73 @@ TEST(AirDomain, TransferTakesTheFluidPartOfCellsAcrossTheBody) {
         ASSERT_NEAR((u - U).norm(), 0.0, 1e-9) << "cell " << i << ", " << j << ", " << k;
       }
   EXPECT_GT(checked_next_to_body, 10);
+}
+
+TEST(AirDomain, TransferAcrossTheBodyKeepsTheDensityWithinTheFluidsRange) {
+  // A density that varies in the air around a sphere whose cells hold 10× and −1× of it (what
+  // the body's ghosts and interior may hold), onto a grid whose x faces are shifted by 0.37 of a
+  // cell and whose y cells are split. Every new cell centred outside the sphere and within three
+  // cells of it must take a density within the old fluid cells' range, widened by 5 % of it for
+  // the second-order transfer's overshoot at the field's own extrema: central slopes across the
+  // body's edge made the ratio ρχ/χ of a cell with a small fluid part unbounded (ρ < 0 after a
+  // regrid at 50 km/h).
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  fluid::SolverOptions o;
+  fluid::Solver a(InitialAirGrid(d, "case.toml"), o);
+  const fluid::Grid& ga = a.grid();
+  const Eigen::Vector3d centre(ga.axes[0].Centre_m(ga.Cells(0) / 2),
+                               ga.axes[1].Centre_m(ga.Cells(1) / 2),
+                               ga.axes[2].Centre_m(ga.Cells(2) / 2));
+  const double radius_m = 0.12;
+  const fluid::ImmersedBody body(a, fluid::Icosphere(centre, radius_m, 3));
+  a.SetUniform(0.0, Eigen::Vector3d(5.0, 0.0, 0.0));
+  double lo = 1e300, hi = -1e300;
+  for (int k = 0; k < ga.Cells(2); ++k)
+    for (int j = 0; j < ga.Cells(1); ++j)
+      for (int i = 0; i < ga.Cells(0); ++i) {
+        const auto n = ga.Index(i, j, k);
+        const double x = ga.axes[0].Centre_m(i), y = ga.axes[1].Centre_m(j);
+        const double rho = 1.2 * (1.0 + 0.3 * std::sin(40.0 * x) * std::cos(30.0 * y));
+        const auto kind = a.cell_kinds()[n];
+        a.mutable_state().density_kg_m3[n] = kind == fluid::CellKind::kFluid   ? rho
+                                             : kind == fluid::CellKind::kGhost ? 10.0 * rho
+                                                                               : -rho;
+        if (kind == fluid::CellKind::kFluid) {
+          lo = std::min(lo, rho);
+          hi = std::max(hi, rho);
+        }
+      }
+  std::vector<double> faces_x, faces_y;
+  const auto& ax = ga.axes[0].faces_m;
+  faces_x.push_back(ax.front());
+  for (std::size_t i = 1; i + 1 < ax.size(); ++i)
+    faces_x.push_back(ax[i] + 0.37 * (ax[i + 1] - ax[i]));
+  faces_x.push_back(ax.back());
+  for (int j = 0; j < ga.Cells(1); ++j) {
+    faces_y.push_back(ga.axes[1].faces_m[static_cast<std::size_t>(j)]);
+    faces_y.push_back(ga.axes[1].Centre_m(j));
+  }
+  faces_y.push_back(ga.axes[1].Upper_m());
+  fluid::Solver b(fluid::MakeGrid(fluid::MakeAxis(faces_x), fluid::MakeAxis(faces_y), ga.axes[2]),
+                  o);
+  TransferAirState(a, b);
+  const fluid::Grid& gb = b.grid();
+  const double h_m = ga.axes[0].Width_m(ga.Cells(0) / 2), margin = 0.05 * (hi - lo);
+  int checked = 0;
+  for (int k = 0; k < gb.Cells(2); ++k)
+    for (int j = 0; j < gb.Cells(1); ++j)
+      for (int i = 0; i < gb.Cells(0); ++i) {
+        const Eigen::Vector3d x(gb.axes[0].Centre_m(i), gb.axes[1].Centre_m(j),
+                                gb.axes[2].Centre_m(k));
+        const double r = (x - centre).norm();
+        if (r <= radius_m || r > radius_m + 3 * h_m) continue;
+        const double rho = b.state().density_kg_m3[gb.Index(i, j, k)];
+        ASSERT_GE(rho, lo - margin) << "cell " << i << ", " << j << ", " << k;
+        ASSERT_LE(rho, hi + margin) << "cell " << i << ", " << j << ", " << k;
+        ++checked;
+      }
+  EXPECT_GT(checked, 100);
 }
 
 }  // namespace tpn::fsi
