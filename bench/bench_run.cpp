@@ -1,9 +1,11 @@
 // Whole-run timer of the coupled analysis (issue 6 budget: one standard analysis, one revolution
 // at 70 km/h with the 80 × 51 tire and ≈ 200 000 air cells, output at 50 kHz, ≤ 15 min on 2
 // cores; the quick preset ≤ 2 min). Runs `tpn run`'s engine (fsi::RunCoupled, one-way) for
-// 0.5 revolution settled and 0.5 recorded, at the given thread counts, and prints the wall
-// time, its ratio to the budget and to the thesis's ≈ 150 hours on a 6-core Xeon (§1, DESIGN.md),
-// and the speed-up from the first thread count to the others measured in the same process.
+// the case's run.structure_settle_revolutions of the structure alone (0.5 by default), then
+// 0.5 revolution settled with the air and 0.5 recorded, at the given thread counts, and prints the
+// wall time, its ratio to the budget and to the thesis's ≈ 150 hours on a 6-core Xeon (§1,
+// DESIGN.md), and the speed-up from the first thread count to the others measured in the same
+// process.
 //   bench_run [CASE] [THREADS …]   (default: data/cases/standard_70kmh.toml, threads 2 1)
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -37,11 +39,11 @@ int main(int argc, char** argv) {
     const double seconds = core::SecondsSince(start);
     if (n == 0) first_s = seconds;
     fmt::print(
-        "{}: {} thread(s): one revolution (0.5 settled + 0.5 recorded) in {:.1f} s (air {:.1f} s, "
-        "{} air steps on {} cells) = {:.2f} × the 15 min budget, 1/{:.0f} of the thesis's 150 h"
-        "{}\n",
-        file, threads[n], seconds, r.air.air_s, r.air.steps, r.air.cells, seconds / kBudget_s,
-        kThesis_s / seconds,
+        "{}: {} thread(s): {:.2f} revolution of the structure alone + one revolution (0.5 settled "
+        "+ 0.5 recorded) in {:.1f} s (air {:.1f} s, {} air steps on {} cells) = {:.2f} × the "
+        "15 min budget, 1/{:.0f} of the thesis's 150 h{}\n",
+        file, threads[n], c.run.structure_settle_revolutions, seconds, r.air.air_s, r.air.steps,
+        r.air.cells, seconds / kBudget_s, kThesis_s / seconds,
         n == 0
             ? std::string()
             : fmt::format("; {} → {} threads: {:.2f}×", threads[n], threads[0], seconds / first_s));

@@ -167,6 +167,9 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
       RealKey("revolutions", &R::revolutions, "", 1.0, 0.05, 100, "Tire revolutions recorded."),
       RealKey("settle_revolutions", &R::settle_revolutions, "", 1.0, 0, 100,
               "Revolutions rolled before recording, to reach steady state."),
+      RealKey("structure_settle_revolutions", &R::structure_settle_revolutions, "", 1.0, 0, 100,
+              "tpn run: revolutions the structure rolls alone before the air starts and "
+              "settle_revolutions begin (its start rings down at a tenth of the coupled cost)."),
       RealKey("time_step_s", &R::time_step_s, "s", 1.0, 1e-8, 1e-3,
               "Structural time step (thesis: 2e-5)."),
       RealKey("fmin_Hz", &R::fmin_Hz, "Hz", 1.0, 10, 20000, "Lowest band analysed (nominal)."),

@@ -125,9 +125,16 @@ enum class RollingStart { kSteady, kSpin };
 struct RunControl {
   double revolutions = 1.0;         // recorded tire revolutions
   double settle_revolutions = 0.5;  // rolled before recording, to reach steady state
-  double time_step_s = 2e-5;        // the thesis's step (§6.1)
-  double fmin_Hz = 100.0;           // analysed band range; fmax also sets the air mesh (λ/10)
-  double fmax_Hz = 2500.0;          // the thesis's band top (§4.7.1, Eq 4.26: 500–2500 Hz)
+  // Rolled by the structure alone before the air starts (tpn run on the road): the structure's
+  // start rings down at a tenth of the coupled step's cost. Exact one-way, where the air does
+  // not act on the structure; two-way it starts from the air's absence. Standard case: F_z's
+  // rms per 0.1 revolution falls 148 → 25 N over the first 0.5 revolution and stays at 12–18 N
+  // after; CPX rear without the element-passing tones is 65.9 dB(A) (500–2500 Hz) with 0.5 alone
+  // + 0.5 settled + 0.5 recorded, 66.0 with 1.0 settled coupled, 80.4 with 0.5 (README).
+  double structure_settle_revolutions = 0.5;
+  double time_step_s = 2e-5;  // the thesis's step (§6.1)
+  double fmin_Hz = 100.0;     // analysed band range; fmax also sets the air mesh (λ/10)
+  double fmax_Hz = 2500.0;    // the thesis's band top (§4.7.1, Eq 4.26: 500–2500 Hz)
   // One-way by default: two-way repeats each step ~3 times (Eq 4.17–4.20 at 0.1 %) for a
   // difference the README gives (the air's few pascals on a tread inflated to 190 kPa).
   Coupling coupling = Coupling::kOneWay;

@@ -38,17 +38,19 @@ double PatchHalfLength_m(const fluid::BodySurface& body) {
 // The options that shape the run, as the checkpoint records them (a resumed run must be asked
 // for the same). Doubles at 17 digits: the text compares equal only for the same values.
 std::string RunOptionsText(const CoupledRunOptions& o, const contact::RollingOptions& ro,
-                           const core::Case& c) {
+                           double structure_settle_revolutions, const core::Case& c) {
   const CouplingOptions& k = o.coupling;
   return fmt::format(
       "coupling = {}; fsi_max_iterations = {}; fsi_stress_tolerance = {:.17g}; "
       "fsi_displacement_tolerance = {:.17g}; acceleration = {}; initial_relaxation = {:.17g}; "
       "reuse_steps = {}; continue_unconverged = {}; settle_revolutions = {:.17g}; "
-      "revolutions = {:.17g}; snapshots = {}; preset = {}; fmax_Hz = {:.17g}; spl_map = {}",
+      "revolutions = {:.17g}; snapshots = {}; preset = {}; fmax_Hz = {:.17g}; spl_map = {}; "
+      "structure_settle_revolutions = {:.17g}",
       o.mode == CouplingMode::kTwoWay ? "two-way" : "one-way", k.max_iterations, k.stress_tolerance,
       k.displacement_tolerance, static_cast<int>(k.acceleration), k.initial_relaxation,
       k.reuse_steps, o.continue_unconverged, ro.settle_revolutions, ro.revolutions, o.snapshots,
-      static_cast<int>(c.mesh.preset), c.run.fmax_Hz, c.output.spl_map);
+      static_cast<int>(c.mesh.preset), c.run.fmax_Hz, c.output.spl_map,
+      structure_settle_revolutions);
 }
 
 // What a checkpoint holds besides its header, in the order written (fsi/checkpoint.hpp).
@@ -122,9 +124,19 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
   contact::RollingOptions ro = contact::RollingOptionsOf(c);
   if (options.settle_revolutions >= 0) ro.settle_revolutions = options.settle_revolutions;
   if (options.revolutions >= 0) ro.revolutions = options.revolutions;
+  const double structure_settle_revolutions = options.structure_settle_revolutions >= 0
+                                                  ? options.structure_settle_revolutions
+                                                  : c.run.structure_settle_revolutions;
+  if (!(structure_settle_revolutions <= 100.0))
+    throw core::InputError(core::ValueError("structure_settle_revolutions",
+                                            structure_settle_revolutions, "out of range",
+                                            "0 to 100 revolutions"));
+  const double air_settle_revolutions = ro.settle_revolutions;
+  // The structure's settling is both: alone, then with the air.
+  ro.settle_revolutions += structure_settle_revolutions;
   // The checkpoint's header, and the checkpoint to resume from, checked before any work.
-  CheckpointHeader header =
-      MakeCheckpointHeader(c, RunOptionsText(options, ro, c), options.checkpoint_labels);
+  CheckpointHeader header = MakeCheckpointHeader(
+      c, RunOptionsText(options, ro, structure_settle_revolutions, c), options.checkpoint_labels);
   std::optional<io::ArchiveReader> resume;
   int first_step = 2;  // the first step fired by the graph (the first is taken below)
   if (!options.resume_from.empty()) {
@@ -146,16 +158,25 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
                               c.tire_spec.geometry.effective_rolling_radius_m /
                               std::max(setup.speed_m_s, 1e-9);
   say(fmt::format(
-      "coupled run, {}: {:.2f} + {:.2f} revolutions",
+      "coupled run, {}: {}{:.2f} + {:.2f} revolutions",
       two_way ? fmt::format("two-way (Eq 4.17–4.20, ≤ {} iterations, ε = {:g})",
                             options.coupling.max_iterations, options.coupling.stress_tolerance)
               : "one-way: the structure drives the air",
-      ro.settle_revolutions, ro.revolutions));
+      structure_settle_revolutions > 0
+          ? fmt::format("{:.2f} of the structure alone + ", structure_settle_revolutions)
+          : "",
+      air_settle_revolutions, ro.revolutions));
   contact::RollingRun rolling(tire, surface, setup, ro, progress);
   const structure::ExplicitIntegrator& in = rolling.Integrator();
+  // The structure's steps alone, before the air starts.
+  const int alone_steps =
+      std::min(rolling.SettleSteps(),
+               static_cast<int>(std::ceil(structure_settle_revolutions *
+                                          rolling.RevolutionTime_s() / rolling.TimeStep_s())));
 
-  // The first step of rolling: the loaded shape the air keeps, and the air itself. Two buffers
-  // of the surface: one-way, the structure fills one while the air reads the other.
+  // The first step of rolling: the loaded shape the air keeps (also after the structure's steps
+  // alone, so that the air's domain and body do not depend on them), and the air itself. Two
+  // buffers of the surface: one-way, the structure fills one while the air reads the other.
   std::array<std::optional<RollingSurface>, 2> slots;
   std::array<double, 2> slot_time_s{};
   double t0 = 0.0;
@@ -170,9 +191,21 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     rolling.Load(*resume);
   } else {
     rolling.Step();
-    t0 = in.Time() - in.TimeStep();
     axle_height = -rolling.Frame().pavement_height_m;
     slots[0].emplace(tire.mesh, in.State(), axle_height, in.Hub().angle_rad);
+    if (alone_steps > 0) {
+      const auto begin = core::Clock::now();
+      rolling.Accept();
+      for (int s = 1; s < alone_steps; ++s) {
+        rolling.Step();
+        rolling.Accept();
+      }
+      say(fmt::format("structure alone: {} steps, t = {:.4f} s, {:.1f} s; the air starts now",
+                      alone_steps, in.Time(), core::SecondsSince(begin)));
+      rolling.Step();
+      first_step += alone_steps;  // a checkpoint's step count already holds them
+    }
+    t0 = in.Time() - in.TimeStep();
   }
   slots[1].emplace(*slots[0]);
   const auto sample = [&](int slot) {
@@ -186,7 +219,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     const fluid::BodySurface& body = slots[0]->Body();
     AirModelSchedule schedule;
     schedule.revolution_s = revolution_s;
-    schedule.record_start_s = ro.settle_revolutions * revolution_s;
+    schedule.record_start_s = air_settle_revolutions * revolution_s;
     schedule.end_s = schedule.record_start_s + ro.revolutions * revolution_s;
     schedule.snapshots = options.snapshots;
     schedule.progress_interval_s = options.progress_interval_s;
@@ -342,7 +375,7 @@ CoupledRunResult RunCoupled(const core::Case& c, const CoupledRunOptions& option
     graph.Fire();
     if (every > 0 && step % every == 0 && step < total_steps) checkpoint(step, false);
   }
-  result.graph_steps = (first_step - 2) + graph.Fired();
+  result.graph_steps = (first_step - 2 - alone_steps) + graph.Fired();
   if (!two_way) {
     // The air catches up with the last step.
     air_to((total_steps) % 2, false);

@@ -15,7 +15,8 @@
 // Each structure step fires the step graph of graph/step_graph.hpp. One-way, the structure's
 // step n runs while the air catches up with step n − 1.
 //
-// Time: the air starts with the rolling stage, at rest (or with the wind). It takes sub-steps of
+// Time: the structure may first roll alone (run.structure_settle_revolutions) while its start
+// rings down. The air starts after that, at rest (or with the wind). It takes sub-steps of
 // at most its own stable step to reach each structure step (sub-cycling). It records from the
 // end of the settling to the end of the run, and adapts its grid only while settling
 // (air_model.hpp).
@@ -45,13 +46,16 @@ struct CoupledRunOptions {
   // Two-way: a step not converged within coupling.max_iterations stops the run
   // (core::NumericalError) unless this is set; then it is counted and the run goes on.
   bool continue_unconverged = false;
-  // Overrides of the case's run.settle_revolutions / run.revolutions (negative: the case's).
+  // Overrides of the case's run.structure_settle_revolutions, run.settle_revolutions and
+  // run.revolutions (negative: the case's).
+  double structure_settle_revolutions = -1.0;
   double settle_revolutions = -1.0;
   double revolutions = -1.0;
   int snapshots = 0;                 // air-field snapshots during the recording
   double progress_interval_s = 2.0;  // wall-clock seconds between progress lines
 
   // Checkpoints (fsi/checkpoint.hpp). Every checkpoint_every_steps structure steps (0: never)
+  // from the air's start (none while the structure settles alone: a few seconds to a minute)
   // the run replaces checkpoint_dir/checkpoint.tpnck. With a checkpoint_dir, a two-way step
   // that does not converge (continue_unconverged unset) writes the last converged step's
   // checkpoint before the run stops, also when checkpoint_every_steps = 0.

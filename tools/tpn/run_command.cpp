@@ -37,6 +37,7 @@ struct RunArgs {
   std::string coupling;
   double revolutions = -1;
   double settle_revolutions = -1;
+  double structure_settle_revolutions = -1;
   bool spl_map = false;
   int snapshots = 0;
   int threads = 0;
@@ -52,6 +53,7 @@ std::vector<std::pair<std::string, std::string>> CheckpointLabels(const RunArgs&
           {"coupling", a.coupling},
           {"revolutions", fmt::format("{:.17g}", a.revolutions)},
           {"settle_revolutions", fmt::format("{:.17g}", a.settle_revolutions)},
+          {"structure_settle_revolutions", fmt::format("{:.17g}", a.structure_settle_revolutions)},
           {"spl_map", a.spl_map ? "true" : "false"},
           {"snapshots", std::to_string(a.snapshots)},
           {"checkpoint_every", std::to_string(std::max(a.checkpoint_every, 0))}};
@@ -69,6 +71,7 @@ RunArgs ResumedArgs(const RunArgs& given) {
       {"--coupling", !given.coupling.empty()},
       {"--revolutions", given.revolutions != -1},
       {"--settle-revolutions", given.settle_revolutions != -1},
+      {"--structure-settle-revolutions", given.structure_settle_revolutions != -1},
       {"--spl-map", given.spl_map},
       {"--snapshots", given.snapshots != 0},
       {"--out", !given.out.empty()}};
@@ -109,6 +112,7 @@ RunArgs ResumedArgs(const RunArgs& given) {
   a.coupling = header.Label("coupling");
   a.revolutions = std::stod(header.Label("revolutions"));
   a.settle_revolutions = std::stod(header.Label("settle_revolutions"));
+  a.structure_settle_revolutions = std::stod(header.Label("structure_settle_revolutions"));
   a.spl_map = header.Label("spl_map") == "true";
   a.snapshots = std::stoi(header.Label("snapshots"));
   a.checkpoint_every = given.checkpoint_every >= 0 ? given.checkpoint_every
@@ -159,6 +163,7 @@ int RunRunCommand(const RunArgs& given) {
   const bool two_way = !in_air && o.mode == fsi::CouplingMode::kTwoWay;
   o.revolutions = args.revolutions;
   o.settle_revolutions = args.settle_revolutions;
+  o.structure_settle_revolutions = args.structure_settle_revolutions;
   o.snapshots = args.snapshots;
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("results") / c.name
                                                      : std::filesystem::path(args.out);
@@ -230,6 +235,13 @@ int RunRunCommand(const RunArgs& given) {
                  {"fmin_Hz", c.run.fmin_Hz},
                  {"fmax_Hz", c.run.fmax_Hz},
                  {"circumferential_divisions", stations},
+                 {"structure_settle_revolutions", in_air ? 0.0
+                                                  : o.structure_settle_revolutions >= 0
+                                                      ? o.structure_settle_revolutions
+                                                      : c.run.structure_settle_revolutions},
+                 {"settle_revolutions",
+                  o.settle_revolutions >= 0 ? o.settle_revolutions : c.run.settle_revolutions},
+                 {"revolutions", o.revolutions >= 0 ? o.revolutions : c.run.revolutions},
                  {"fluid_cells_target", air.domain.target_cells}};
   nlohmann::ordered_json mics;
   for (std::size_t p = 0; p < analyses.size(); ++p)
@@ -313,9 +325,12 @@ Runner AddRunCommand(CLI::App& app) {
       "run",
       "The tire rolling on the pavement with the air around it, coupled one-way (the structure\n"
       "drives the air) or two-way (run.coupling, --coupling): inflation, static load, rolling to "
-      "steady state (run.settle_revolutions),\n"
-      "then run.revolutions recorded at the microphones. Writes summary.json, spectra.csv (the\n"
-      "element-passing tones marked), probes.csv, forces.csv, air_forces.csv, footprint.csv,\n"
+      "steady state\n(the structure alone for run.structure_settle_revolutions, then with the air "
+      "for run.settle_revolutions),\n"
+      "then run.revolutions recorded at the microphones. Writes summary.json (every level also\n"
+      "without the element-passing tones of the mesh), spectra.csv (the tones marked), "
+      "probes.csv,\n"
+      "forces.csv, air_forces.csv, footprint.csv,\n"
       "spl_map.csv|svg (--spl-map), fields/air.pvd (--snapshots) and report.html (one page\n"
       "with every plot; `tpn report DIR` remakes it). A case with operating.in_air = true turns\n"
       "the inflated tire in the air, lifted off the road (§4.7.1: ventilation noise).\n"
@@ -325,6 +340,9 @@ Runner AddRunCommand(CLI::App& app) {
   cmd->add_option("--revolutions", a->revolutions, "Revolutions recorded (default: the case's)");
   cmd->add_option("--settle-revolutions", a->settle_revolutions,
                   "Revolutions before recording (default: the case's)");
+  cmd->add_option("--structure-settle-revolutions", a->structure_settle_revolutions,
+                  "Revolutions the structure rolls alone before the air starts and the settling "
+                  "begins (default: the case's run.structure_settle_revolutions)");
   cmd->add_flag("--spl-map", a->spl_map, "Write the SPL map (as output.spl_map = true)");
   cmd->add_option("--snapshots", a->snapshots, "Air-field snapshots written while recording (0)");
   cmd->add_option("--coupling", a->coupling,

@@ -53,6 +53,44 @@ TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
   for (const auto& a : analysis) EXPECT_TRUE(std::isfinite(a.overall_weighted_dB));
 }
 
+TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStructure) {
+  // run.structure_settle_revolutions: the structure rolls 0.25 revolution alone, then the air
+  // starts, settles 0.1 and records 0.05 revolution. One-way the air does not act on the
+  // structure, so its recorded forces are those of a run that settles all 0.35 revolution with
+  // the air, to the bit; the air's clock starts after the structure's first 0.25 revolution.
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  CoupledRunOptions alone;
+  alone.structure_settle_revolutions = 0.25;
+  alone.settle_revolutions = 0.1;
+  alone.revolutions = 0.05;
+  alone.progress_interval_s = 1e9;
+  const CoupledRunResult a = RunCoupled(c, alone);
+  CoupledRunOptions together = alone;
+  together.structure_settle_revolutions = 0.0;
+  together.settle_revolutions = 0.35;
+  const CoupledRunResult b = RunCoupled(c, together);
+  ASSERT_EQ(a.rolling.samples.size(), b.rolling.samples.size());
+  ASSERT_GT(a.rolling.samples.size(), 10U);
+  for (std::size_t i = 0; i < a.rolling.samples.size(); ++i) {
+    EXPECT_EQ(a.rolling.samples[i].time_s, b.rolling.samples[i].time_s) << i;
+    EXPECT_EQ(a.rolling.samples[i].contact.force_N, b.rolling.samples[i].contact.force_N) << i;
+  }
+  EXPECT_EQ(a.rolling.settle_s, b.rolling.settle_s);
+  // The air ran 0.15 revolution (within a structure step) instead of 0.4, and recorded from
+  // 0.1 revolution of its own time.
+  const double revolution_s = a.air.revolution_s;
+  const double air_a_s = a.air.steps * a.air.mean_step_s, air_b_s = b.air.steps * b.air.mean_step_s;
+  EXPECT_NEAR(air_a_s, 0.15 * revolution_s, 2 * a.rolling.time_step_s);
+  EXPECT_NEAR(air_b_s, 0.40 * revolution_s, 2 * b.rolling.time_step_s);
+  ASSERT_FALSE(a.air.recorder->Times().empty());
+  EXPECT_NEAR(a.air.recorder->Times().front(), 0.1 * revolution_s, 2 * a.rolling.time_step_s);
+  // The steps the structure took alone are no firings of the step graph.
+  EXPECT_LT(a.graph_steps, b.graph_steps);
+  CoupledRunOptions bad = alone;
+  bad.structure_settle_revolutions = 1e3;
+  EXPECT_THROW(RunCoupled(c, bad), core::InputError);
+}
+
 TEST(CoupledRun, TwoWayConvergesEachStepAndStaysCloseToOneWay) {
   // The air's traction on the shell (a few pascals against 190 kPa inflation) must barely move
   // the structure: the partitioned iteration (Eq 4.17–4.20 at 0.1 %) converges in every step in

@@ -385,10 +385,12 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
 }
 
 TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
-  // The test: the quick case rolled 0.25 + 0.05 revolutions (≈ 810 structure steps of
-  // 40 µs, one regrid at step ≈ 340), once straight through and once killed (SIGKILL) as soon as
-  // its first checkpoint, at step 400 (after the regrid: the adapted grid is in it), has appeared,
-  // then resumed. The spectra must agree within 0.1 dB per band; they should agree to the bit.
+  // The test: the quick case rolled 0.5 revolution by the structure alone, then 0.25 +
+  // 0.05 with the air (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and
+  // regrids at ≈ 1682), once straight through and once killed (SIGKILL) as soon as its first
+  // checkpoint, at step 1800 (after the regrid: the adapted grid is in it; checkpoints begin with
+  // the air), has appeared, then resumed. The spectra must agree within 0.1 dB per band; they
+  // should agree to the bit.
   Scratch s("run_resume");
   const std::string args = "run '" + Source("data/cases/quick_70kmh.toml") +
                            "' --revolutions 0.05 --settle-revolutions 0.25 --threads 2 --out ";
@@ -397,7 +399,7 @@ TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
 
   const fs::path killed = s.dir() / "killed";
   const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " + args + "'" +
-                              killed.string() + "' --checkpoint-every 400 >/dev/null 2>&1";
+                              killed.string() + "' --checkpoint-every 1800 >/dev/null 2>&1";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -423,7 +425,7 @@ TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   const CommandResult resumed = Tpn("run --resume '" + killed.string() + "' --threads 2", s.dir());
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("resuming from " + (killed / "checkpoint.tpnck").string() +
-                             ": step 400 of "),
+                             ": step 1800 of "),
             std::string::npos)
       << resumed.out;
   EXPECT_FALSE(fs::exists(killed / "checkpoint.tpnck"));  // removed once the run is complete
@@ -434,7 +436,7 @@ TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   double largest_dB = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k)
     largest_dB = std::max(largest_dB, std::abs(a[k] - b[k]));
-  std::printf("killed at step 400 and resumed: largest band difference %.3g dB\n", largest_dB);
+  std::printf("killed at step 1800 and resumed: largest band difference %.3g dB\n", largest_dB);
   EXPECT_LE(largest_dB, 0.1);
 }
 
