@@ -80,7 +80,8 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
     r.bands.push_back(level);
   }
   constexpr double kAll = std::numeric_limits<double>::infinity();
-  const double lo_Hz = options.band_limited_fmin_Hz, hi_Hz = options.band_limited_fmax_Hz;
+  const double lo_Hz = options.band_limited_fmin_Hz;
+  const double hi_Hz = options.band_limited_fmax_Hz;
   r.overall_weighted_dB = OverallDb(r.bands, Level::kWeighted, 0.0, kAll);  // Eq 6.1
   r.overall_z_dB = OverallDb(r.bands, Level::kZ, 0.0, kAll);
   r.band_limited_weighted_dB = OverallDb(r.bands, Level::kWeighted, lo_Hz, hi_Hz);

@@ -4,13 +4,15 @@
 //
 // What the quick preset can and cannot say. Its 24 stations strike the road at N ω/2π ≈ 224 Hz
 // (70 km/h), and that element-passing tone and its harmonics (DESIGN.md §5 (e)) carry most of the
-// level at the microphones: 118.0 dB(A) at CPX rear, against the thesis's 88–91 dB(A). The tests
+// level at the microphones: 117.0 dB(A) at CPX rear, against the thesis's 88–91 dB(A). The tests
 // compare the levels without those tones (acoustics/tones.hpp: the artefact is never counted as
-// physics), and print both. Without them the quick mesh still gives 107.4 dB(A): what is left
-// is the coarse mesh's start and landing, not tire noise either. So each test checks only a
-// direction the thesis reports, printing tpn's figure, the thesis's and the measured range side
-// by side. Where tpn goes the other way the test is disabled, with the figures in its comment;
-// the standard-preset figures are in the README and the issue-6 note.
+// physics), and print both. Without them the quick mesh gives 86.4 dB(A), 20 dB above the
+// standard mesh's 65.9: what is left here is still mostly the coarse mesh's landing, not tire
+// noise. So each test checks only a direction the thesis reports, printing tpn's figure, the
+// thesis's and the measured range side by side. Where tpn goes the other way the test is
+// disabled, with the figures in its comment; the standard-preset figures are in the README and
+// the issue-6 note. The runs settle 0.5 revolution of the structure alone (the case default),
+// then 0.25 with the air, and record 0.5.
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -132,13 +134,13 @@ TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
   EXPECT_GT(l90, l70);
 }
 
-TEST(NoiseValidation, DISABLED_FrictionMakesTheRollingTireLouder) {
+TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
   // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB).
-  // Checked: louder with friction at CPX rear. Disabled: without the element-passing tones the
-  // quick preset gives 107.4 against 109.5 dB(A), −2.1 dB (with them 118.0 against 117.8, the
-  // +0.2 dB that passed one stop: the tone's, not friction's). The thesis finds the friction in
-  // the band above 1200 Hz and none below 800 Hz (§5.4), and the quick band stops at 1000 Hz:
-  // this preset cannot see it.
+  // Checked: louder with friction at CPX rear. Without the element-passing tones the quick
+  // preset gives 86.4 against 81.9 dB(A), +4.5 dB (with the tones 117.0 against 115.7; before
+  // the structure settled alone, −2.1 dB without them and disabled). The thesis finds the
+  // friction in the band above 1200 Hz (§5.4), which the quick band (to 1000 Hz) does not
+  // reach: the direction holds here, the mechanism is checked on the standard preset (README).
   const double with = OnRoad(70, 0.7).rear_dBA, without = OnRoad(70, 0.0).rear_dBA;
   fmt::print(
       "μ = 0.7 vs 0, 70 km/h, CPX rear: tpn {:.1f} vs {:.1f} dB(A) ({:+.1f} dB) | thesis 91 vs "
@@ -147,11 +149,12 @@ TEST(NoiseValidation, DISABLED_FrictionMakesTheRollingTireLouder) {
   EXPECT_GT(with, without);
 }
 
-TEST(NoiseValidation, DISABLED_WithFrictionTheTireIsLouderAheadThanBehind) {
+TEST(NoiseValidation, WithFrictionTheTireIsLouderAheadThanBehind) {
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. tpn on the quick
-  // preset (one-way, 0.25 + 0.5 revolutions): without the element-passing tones CPX front 106.6
-  // against rear 107.4 dB(A); with them 114.9 against 118.0 (119.4 against 120.6 before the
-  // steady start and the damped contact). Behind is louder; disabled.
+  // preset without the element-passing tones: CPX front 87.5 against rear 86.4 dB(A) (+1.1 dB;
+  // at 50 and 90 km/h +9.2 and +2.7 dB). With the tones behind is louder, 116.8 against 117.0;
+  // before the structure settled alone, behind was louder without them too (106.6 against
+  // 107.4) and the test was disabled.
   const Levels& l = OnRoad(70, 0.7);
   fmt::print(
       "μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
@@ -192,9 +195,9 @@ TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeed) {
 
 TEST(NoiseValidation, DISABLED_OnTheRoadTheSpeedSlopeIsInTheMeasuredRange) {
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46. Disabled:
-  // without the element-passing tones the quick preset gives 81.7 / 107.4 / 116.4 dB(A) at
-  // 50 / 70 / 90 km/h, B = 137.9 (with them 107.2 / 118.0 / 120.1, B = 51.8): the coarse
-  // mesh's landing grows far faster with speed than tire noise does.
+  // without the element-passing tones the quick preset gives 72.7 / 86.4 / 95.7 dB(A) at
+  // 50 / 70 / 90 km/h, B = 90.4 (with them 107.9 / 117.0 / 119.3): the coarse mesh's landing
+  // grows far faster with speed than tire noise does.
   const double slope =
       SpeedSlope(OnRoad(50, 0.7).rear_dBA, OnRoad(70, 0.7).rear_dBA, OnRoad(90, 0.7).rear_dBA);
   EXPECT_GE(slope, 27.0);  // Table 2.1's measured range

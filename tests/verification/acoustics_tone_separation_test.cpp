@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -15,18 +13,12 @@
 #include "acoustics/spectrum.hpp"
 #include "acoustics/tones.hpp"
 #include "core/error.hpp"
+#include "white_noise.hpp"
 
 namespace tpn::acoustics {
 namespace {
 
-// Zero-mean uniform noise of variance σ² (as in acoustics_white_noise_test.cpp).
-std::vector<double> WhiteNoise(std::size_t n, double sigma, std::uint64_t seed) {
-  std::mt19937_64 gen(seed);
-  std::vector<double> p(n);
-  const double scale = sigma * std::sqrt(3.0);
-  for (double& v : p) v = scale * (2.0 * static_cast<double>(gen() >> 11) * 0x1.0p-53 - 1.0);
-  return p;
-}
+using testing::WhiteNoise;
 
 // Tones at k·f0, k = 1 … 3, each of mean square `power_Pa2`, added to p.
 void AddHarmonics(std::vector<double>& p, double fs, double f0, double power_Pa2) {

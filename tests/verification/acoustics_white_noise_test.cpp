@@ -3,26 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
-#include <random>
 #include <vector>
 
 #include "acoustics/analysis.hpp"
 #include "acoustics/bands.hpp"
 #include "acoustics/levels.hpp"
+#include "white_noise.hpp"
 
 namespace tpn::acoustics {
 namespace {
 
-// Zero-mean uniform noise of variance σ² from mt19937_64's (standard-fixed) bits: u ∈ [0, 1) from
-// the top 53 bits, p = σ·√3·(2u − 1). Uniform white noise has the same flat spectrum as Gaussian.
-std::vector<double> WhiteNoise(std::size_t n, double sigma, std::uint64_t seed) {
-  std::mt19937_64 gen(seed);
-  std::vector<double> p(n);
-  const double scale = sigma * std::sqrt(3.0);
-  for (double& v : p) v = scale * (2.0 * static_cast<double>(gen() >> 11) * 0x1.0p-53 - 1.0);
-  return p;
-}
+using testing::WhiteNoise;
 
 TEST(WhiteNoise, BandLevelsRiseOneDecibelPerBand) {
   const double fs = 24000.0;  // Nyquist 12 kHz, above the 10 kHz band's 11.2 kHz upper edge

@@ -42,27 +42,37 @@ double TemperatureOffsetDb(const SpectrumArgs& a) {
   return acoustics::TemperatureCorrectedDb(0.0, *a.temperature_C, a.k_dB_per_C);
 }
 
-std::string BandTable(const acoustics::AnalysisResult& r, double offset_dB) {
+// With tones (--tones), a last column: the weighted level without them.
+std::string BandTable(const acoustics::AnalysisResult& r, double offset_dB, bool with_tones) {
   const auto w = acoustics::WeightingName(r.weighting);
   std::string out =
-      fmt::format("{:>9}  {:>9}  {:>9}\n", "band Hz", "L_Z dB", fmt::format("L_{} dB({})", w, w));
-  for (const auto& b : r.bands)
-    out += fmt::format("{:>9}  {:>9.1f}  {:>9.1f}\n", b.band.Label(), b.z_dB + offset_dB,
+      fmt::format("{:>9}  {:>9}  {:>9}", "band Hz", "L_Z dB", fmt::format("L_{} dB({})", w, w));
+  if (with_tones) out += fmt::format("  {:>9}", "w/o tones");
+  out += "\n";
+  for (const auto& b : r.bands) {
+    out += fmt::format("{:>9}  {:>9.1f}  {:>9.1f}", b.band.Label(), b.z_dB + offset_dB,
                        b.weighted_dB + offset_dB);
+    if (with_tones) out += fmt::format("  {:>9.1f}", b.broadband_weighted_dB + offset_dB);
+    out += "\n";
+  }
   return out;
 }
 
-std::string SpectraCsv(const acoustics::AnalysisResult& r, double offset_dB) {
+std::string SpectraCsv(const acoustics::AnalysisResult& r, double offset_dB, bool with_tones) {
   const std::string w(acoustics::WeightingName(r.weighting));
   std::vector<std::vector<std::string>> rows;
-  for (const auto& b : r.bands)
+  for (const auto& b : r.bands) {
     rows.push_back({b.band.Label(), fmt::format("{:.6g}", b.band.mid_Hz),
                     fmt::format("{:.6g}", b.band.lower_Hz), fmt::format("{:.6g}", b.band.upper_Hz),
                     fmt::format("{:.6e}", b.power_Pa2), fmt::format("{:.2f}", b.z_dB + offset_dB),
                     fmt::format("{:.2f}", b.weighted_dB + offset_dB)});
-  return io::FormatCsv(
-      {"nominal_Hz", "mid_Hz", "lower_Hz", "upper_Hz", "power_Pa2", "L_Z_dB", "L_" + w + "_dB"},
-      rows);
+    if (with_tones)
+      rows.back().push_back(fmt::format("{:.2f}", b.broadband_weighted_dB + offset_dB));
+  }
+  std::vector<std::string> header = {"nominal_Hz", "mid_Hz", "lower_Hz",      "upper_Hz",
+                                     "power_Pa2",  "L_Z_dB", "L_" + w + "_dB"};
+  if (with_tones) header.push_back("L_" + w + "_dB_without_tones");
+  return io::FormatCsv(header, rows);
 }
 
 nlohmann::ordered_json Summary(const SpectrumArgs& a, const io::PressureRecord& rec,
@@ -161,7 +171,7 @@ int RunSpectrum(const SpectrumArgs& a) {
       a.out.empty() ? std::filesystem::path("results") / record.name : std::filesystem::path(a.out);
 
   // Everything is computed before anything is written; each file is written atomically.
-  const std::string csv = SpectraCsv(result, offset);
+  const std::string csv = SpectraCsv(result, offset, !a.tones_Hz.empty());
   const std::string json = Summary(a, record, result, offset).dump(2) + "\n";
   const std::string svg = a.plot ? SpectrumSvg(a, result, offset) : "";
   io::CreateOutputDirectory(out);
@@ -177,7 +187,7 @@ int RunSpectrum(const SpectrumArgs& a) {
   if (a.temperature_C)
     fmt::print("levels corrected to 20 °C (Eq 2.2): T = {:g} °C, K = {:g} dB/°C → {:+.2f} dB\n",
                *a.temperature_C, a.k_dB_per_C, offset);
-  fmt::print("{}", BandTable(result, offset));
+  fmt::print("{}", BandTable(result, offset, !a.tones_Hz.empty()));
   fmt::print(
       "overall L_{0}: {1:.1f} dB({0})   500–2500 Hz: {2:.1f} dB({0})   unweighted: {3:.1f} dB\n", w,
       result.overall_weighted_dB + offset, result.band_limited_weighted_dB + offset,
