@@ -120,6 +120,11 @@ RunArgs ResumedArgs(const RunArgs& given) {
   return a;
 }
 
+// A run option's value: the override, or the case's when it is negative (not given).
+double OrCase(double override_value, double case_value) {
+  return override_value >= 0 ? override_value : case_value;
+}
+
 // The band the quick preset's 30 000 air cells carry at 10 cells per wavelength (≈ 1.1 kHz
 // around the standard tire): `--preset quick` on a case made for a finer grid lowers its fmax
 // to this, saying so, rather than refusing to run.
@@ -223,26 +228,24 @@ int RunRunCommand(const RunArgs& given) {
   j["tpn_version"] = kVersion;
   j["command"] = "run";
   j["case"] = {{"file", args.case_file}, {"name", c.name}};
-  j["inputs"] = {{"speed_kmh", c.operating.speed_m_s * 3.6},
-                 {"load_N", c.operating.load_N},
-                 {"inflation_kPa", c.tire.inflation_Pa * 1e-3},
-                 {"friction", c.operating.friction},
-                 {"in_air", in_air},
-                 {"coupling", in_air    ? "none (in air)"
-                              : two_way ? "two-way"
-                                        : "one-way"},
-                 {"preset", args.preset.empty() ? "case" : args.preset},
-                 {"fmin_Hz", c.run.fmin_Hz},
-                 {"fmax_Hz", c.run.fmax_Hz},
-                 {"circumferential_divisions", stations},
-                 {"structure_settle_revolutions", in_air ? 0.0
-                                                  : o.structure_settle_revolutions >= 0
-                                                      ? o.structure_settle_revolutions
-                                                      : c.run.structure_settle_revolutions},
-                 {"settle_revolutions",
-                  o.settle_revolutions >= 0 ? o.settle_revolutions : c.run.settle_revolutions},
-                 {"revolutions", o.revolutions >= 0 ? o.revolutions : c.run.revolutions},
-                 {"fluid_cells_target", air.domain.target_cells}};
+  j["inputs"] = {
+      {"speed_kmh", c.operating.speed_m_s * 3.6},
+      {"load_N", c.operating.load_N},
+      {"inflation_kPa", c.tire.inflation_Pa * 1e-3},
+      {"friction", c.operating.friction},
+      {"in_air", in_air},
+      {"coupling", in_air    ? "none (in air)"
+                   : two_way ? "two-way"
+                             : "one-way"},
+      {"preset", args.preset.empty() ? "case" : args.preset},
+      {"fmin_Hz", c.run.fmin_Hz},
+      {"fmax_Hz", c.run.fmax_Hz},
+      {"circumferential_divisions", stations},
+      {"structure_settle_revolutions",
+       in_air ? 0.0 : OrCase(o.structure_settle_revolutions, c.run.structure_settle_revolutions)},
+      {"settle_revolutions", OrCase(o.settle_revolutions, c.run.settle_revolutions)},
+      {"revolutions", OrCase(o.revolutions, c.run.revolutions)},
+      {"fluid_cells_target", air.domain.target_cells}};
   nlohmann::ordered_json mics;
   for (std::size_t p = 0; p < analyses.size(); ++p)
     mics[air.probes[p].name] = {

@@ -126,20 +126,27 @@ TEST(AirDomain, TransferBetweenGridsConservesMassAndMomentumToRoundOff) {
     EXPECT_NEAR(tb[static_cast<std::size_t>(c2)], ta[static_cast<std::size_t>(c2)], 1e-12 * ta[0]);
 }
 
+// The quick case's first air grid (band to 1000 Hz), and the centre of its middle cell.
+fluid::Grid QuickAirGrid() {
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  return InitialAirGrid(AirDomainFor(c, Envelope(), Cpx()), "case.toml");
+}
+
+Eigen::Vector3d CentreCell_m(const fluid::Grid& g) {
+  return {g.axes[0].Centre_m(g.Cells(0) / 2), g.axes[1].Centre_m(g.Cells(1) / 2),
+          g.axes[2].Centre_m(g.Cells(2) / 2)};
+}
+
 }  // namespace
 TEST(AirDomain, TransferTakesTheFluidPartOfCellsAcrossTheBody) {
   // A uniform stream past a sphere at rest: the body's ghosts hold the mirrored velocity −U, its
   // interior the initial state. Onto a grid with every x cell split in two, each new cell over
   // an old fluid cell must carry U exactly (the body's values would blend in next to the
   // surface and jump the first fluid cells' velocity at every regrid).
-  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
-  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
-  fluid::SolverOptions o;
-  fluid::Solver a(InitialAirGrid(d, "case.toml"), o);
+  const fluid::SolverOptions o;
+  fluid::Solver a(QuickAirGrid(), o);
   const fluid::Grid& ga = a.grid();
-  const Eigen::Vector3d centre(ga.axes[0].Centre_m(ga.Cells(0) / 2),
-                               ga.axes[1].Centre_m(ga.Cells(1) / 2),
-                               ga.axes[2].Centre_m(ga.Cells(2) / 2));
+  const Eigen::Vector3d centre = CentreCell_m(ga);
   const fluid::ImmersedBody body(a, fluid::Icosphere(centre, 0.12, 3));
   const Eigen::Vector3d U(10.0, 0.0, 0.0);
   a.SetUniform(0.0, U);
@@ -171,14 +178,10 @@ TEST(AirDomain, TransferAcrossTheBodyKeepsTheDensityWithinTheFluidsRange) {
   // the second-order transfer's overshoot at the field's own extrema: central slopes across the
   // body's edge made the ratio ρχ/χ of a cell with a small fluid part unbounded (ρ < 0 after a
   // regrid at 50 km/h).
-  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
-  const AirDomain d = AirDomainFor(c, Envelope(), Cpx());
-  fluid::SolverOptions o;
-  fluid::Solver a(InitialAirGrid(d, "case.toml"), o);
+  const fluid::SolverOptions o;
+  fluid::Solver a(QuickAirGrid(), o);
   const fluid::Grid& ga = a.grid();
-  const Eigen::Vector3d centre(ga.axes[0].Centre_m(ga.Cells(0) / 2),
-                               ga.axes[1].Centre_m(ga.Cells(1) / 2),
-                               ga.axes[2].Centre_m(ga.Cells(2) / 2));
+  const Eigen::Vector3d centre = CentreCell_m(ga);
   const double radius_m = 0.12;
   const fluid::ImmersedBody body(a, fluid::Icosphere(centre, radius_m, 3));
   a.SetUniform(0.0, Eigen::Vector3d(5.0, 0.0, 0.0));
