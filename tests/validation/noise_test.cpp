@@ -119,7 +119,7 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   fmt::print(
       "contact − in air at 70 km/h, CPX rear: tpn {:+.1f} dB | thesis +27…+30 dB (Fig 4.26)\n",
       road - air);
-  EXPECT_GT(road - air, 10.0);
+  EXPECT_GT(road - air, 10.0);  // thesis +27…+30 dB (Fig 4.26); asserted: > +10 dB
 }
 
 TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
@@ -130,7 +130,7 @@ TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
       "in air, CPX rear: 50 / 70 / 90 km/h = {:.1f} / {:.1f} / {:.1f} dB(A); per +20 km/h tpn "
       "{:+.1f}, {:+.1f} dB | thesis ≈ +10 dB (Fig 4.18)\n",
       l50, l70, l90, l70 - l50, l90 - l70);
-  EXPECT_GT(l70, l50);
+  EXPECT_GT(l70, l50);  // rises (thesis/measured, see above); asserted: by any margin > 0 dB
   EXPECT_GT(l90, l70);
 }
 
@@ -146,7 +146,7 @@ TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
       "μ = 0.7 vs 0, 70 km/h, CPX rear: tpn {:.1f} vs {:.1f} dB(A) ({:+.1f} dB) | thesis 91 vs "
       "87 dB(A) (+4 dB, §5.4)\n",
       with, without, with - without);
-  EXPECT_GT(with, without);
+  EXPECT_GT(with, without);  // thesis +4 dB (§5.4); asserted: louder by any margin > 0 dB
 }
 
 TEST(NoiseValidation, WithFrictionTheTireIsLouderAheadThanBehind) {
@@ -160,7 +160,7 @@ TEST(NoiseValidation, WithFrictionTheTireIsLouderAheadThanBehind) {
       "μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
       "(Table 5.2)\n",
       l.front_dBA, l.rear_dBA);
-  EXPECT_GT(l.front_dBA, l.rear_dBA);
+  EXPECT_GT(l.front_dBA, l.rear_dBA);  // Table 5.2: front louder; asserted: any margin > 0 dB
 }
 
 // B of L = A + B log10 V by least squares over 50, 70 and 90 km/h.
@@ -189,7 +189,7 @@ TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeed) {
       "on the road, CPX rear: 50 / 70 / 90 km/h = {:.1f} / {:.1f} / {:.1f} dB(A); B = {:.1f} | "
       "measured B = 27…46 (Table 2.1)\n",
       l50, l70, l90, SpeedSlope(l50, l70, l90));
-  EXPECT_GT(l70, l50);
+  EXPECT_GT(l70, l50);  // rises (thesis/measured, see above); asserted: by any margin > 0 dB
   EXPECT_GT(l90, l70);
 }
 
@@ -201,7 +201,7 @@ TEST(NoiseValidation, DISABLED_OnTheRoadTheSpeedSlopeIsInTheMeasuredRange) {
   const double slope =
       SpeedSlope(OnRoad(50, 0.7).rear_dBA, OnRoad(70, 0.7).rear_dBA, OnRoad(90, 0.7).rear_dBA);
   EXPECT_GE(slope, 27.0);  // Table 2.1's measured range
-  EXPECT_LE(slope, 46.0);
+  EXPECT_LE(slope, 46.0);  // no tolerance beyond the measured range
 }
 
 }  // namespace
