@@ -21,6 +21,7 @@ include(TpnDependencies)
 include(TpnTargets)
 
 add_subdirectory(engine)
+add_subdirectory(calibrate)
 add_subdirectory(tools)
 
 if(TPN_BUILD_TESTS)

@@ -61,3 +61,9 @@ target_compile_definitions(bench_air PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_executable(bench_run bench_run.cpp)
 target_link_libraries(bench_run PRIVATE tpn::fsi tpn::core fmt::fmt TBB::tbb tpn_build_flags)
 target_compile_definitions(bench_run PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-run timer of the stiffness calibration against Table 3.4 (issue 7 budgets: ≤ 3 min quick,
+# ≤ 30 min standard), with one footprint evaluation as the baseline; `bench_calibrate [quick|standard]`.
+add_executable(bench_calibrate bench_calibrate.cpp)
+target_link_libraries(bench_calibrate PRIVATE tpn::calibrate tpn::core fmt::fmt tpn_build_flags)
+target_compile_definitions(bench_calibrate PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

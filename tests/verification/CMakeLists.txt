@@ -27,3 +27,10 @@ tpn_add_gtest(NAME verification_coupling
     coupling_test.cpp
   DEPS tpn::fsi tpn::core
   LABELS verification)
+
+# The stiffness calibration recovers the constants that footprints determine (quick mesh, ≈ 1 min).
+tpn_add_gtest(NAME verification_calibrate
+  SOURCES
+    calibrate_identifiability_test.cpp
+  DEPS tpn::calibrate tpn::core fmt::fmt
+  LABELS verification)

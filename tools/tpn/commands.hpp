@@ -20,5 +20,6 @@ Runner AddAirCommand(CLI::App& app);
 Runner AddRunCommand(CLI::App& app);
 Runner AddReportCommand(CLI::App& app);
 Runner AddVerifyCommand(CLI::App& app);
+Runner AddCalibrateCommand(CLI::App& app);
 
 }  // namespace tpn::cli

@@ -1044,4 +1044,147 @@ TEST(TpnCli, VerifyAllRunsEverySuiteInOrderAndReportsEach) {
   EXPECT_EQ(j["rows"].size(), 16U);
 }
 
+// ---- tpn calibrate stiffness (issue 7) ----
+
+// The calibration's command line on the quick mesh with a small genetic search (8 individuals).
+std::string CalibrateArgs(const std::string& out, int generations) {
+  return "calibrate stiffness --footprints '" +
+         Source("data/measurements/footprints_table_3_4.csv") +
+         "' --preset quick --method ga --population 8 --max-generations " +
+         std::to_string(generations) + " --window 10 --seed 5 --threads 2 --out '" + out + "'";
+}
+
+nlohmann::json ReadJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+TEST(TpnCli, CalibrateStiffnessWritesTheTireHistoryComparisonAndReport) {
+  Scratch s("calibrate");
+  const CommandResult r = Tpn(CalibrateArgs((s.dir() / "cal").string(), 1), s.dir());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The terminal ends with the Table 3.4-style comparison and its worst error.
+  const std::size_t at = r.out.rfind("worst relative error: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\n', at), r.out.size() - 1) << "not the last line";
+  EXPECT_NE(r.out.find("Jacobian singular values"), std::string::npos);
+  for (const char* f : {"calibrated_tire.toml", "calibration.csv", "comparison.csv", "summary.json",
+                        "calibration_report.html"}) {
+    EXPECT_TRUE(fs::exists(s.dir() / "cal" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(s.dir() / "cal/ga_state.json"));  // complete: nothing to resume
+  const nlohmann::json j = ReadJson(s.dir() / "cal/summary.json");
+  ASSERT_EQ(j["parameters"].size(), 8U);
+  ASSERT_EQ(j["footprints_compared"].size(), 3U);
+  EXPECT_EQ(j["footprints_compared"][0]["load_N"], 1980.0);
+  EXPECT_EQ(j["sensitivity"]["singular_values"].size(), 8U);
+  // The printed worst error is the summary's, and the genetic search did not make it worse than
+  // at the expected constants (its initial population is around them; elitism keeps the best).
+  const double worst = j["worst_error_percent"].get<double>();
+  std::array<char, 64> line{};
+  std::snprintf(line.data(), line.size(), "worst relative error: %.1f %%", worst);
+  EXPECT_NE(r.out.find(line.data()), std::string::npos) << line.data();
+  EXPECT_LE(worst, j["worst_error_percent_at_expected"].get<double>() + 1e-9);
+  // calibrated_tire.toml is a tire file: a case naming it passes `tpn check`.
+  const std::string tire = ReadFile(s.dir() / "cal/calibrated_tire.toml");
+  EXPECT_NE(tire.find("[materials.tread]"), std::string::npos);
+  std::string case_text = ReadFile(Source("data/cases/standard_70kmh.toml"));
+  const std::size_t file_at = case_text.find("file = ");
+  ASSERT_NE(file_at, std::string::npos);
+  case_text.replace(file_at, case_text.find('\n', file_at) - file_at,
+                    "file = '" + (s.dir() / "cal/calibrated_tire.toml").string() + "'");
+  s.Write("with_calibrated.toml", case_text);
+  const CommandResult check = Tpn("check with_calibrated.toml", s.dir());
+  EXPECT_EQ(check.status, 0) << check.err;
+  // The history: the start, then one line per generation.
+  const std::string history = ReadFile(s.dir() / "cal/calibration.csv");
+  EXPECT_EQ(history.rfind("stage,iteration,evaluations,worst_error_percent", 0), 0U);
+  EXPECT_NE(history.find("\nstart,0,"), std::string::npos);
+  EXPECT_NE(history.find("\nga,1,"), std::string::npos);
+  const std::string report = ReadFile(s.dir() / "cal/calibration_report.html");
+  EXPECT_NE(report.find("Footprint at 3980 N"), std::string::npos);
+  EXPECT_NE(report.find("Convergence"), std::string::npos);
+}
+
+TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationResumesToTheSameAnswer) {
+  // Issue 7: resumable from the last completed generation. Killed (SIGKILL) as soon as the first
+  // checkpoint (after the initial population) is written, then resumed: the same constants as an
+  // uninterrupted run to 1e-9 relative (each generation's seed is fixed, so to the bit).
+  Scratch s("calibrate_resume");
+  const CommandResult whole =
+      Tpn(CalibrateArgs((s.dir() / "whole").string(), 3) + " --no-sensitivity", s.dir());
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const fs::path killed = s.dir() / "killed";
+  const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " +
+                              CalibrateArgs(killed.string(), 3) +
+                              " --no-sensitivity >/dev/null 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int raw = 0;
+  bool exited = false;
+  while (!fs::exists(killed / "ga_state.json")) {
+    if (waitpid(pid, &raw, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    usleep(2000);
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &raw, 0);
+  }
+  ASSERT_TRUE(WIFSIGNALED(raw)) << "the calibration ended before its first checkpoint";
+  ASSERT_FALSE(fs::exists(killed / "summary.json"));
+  const CommandResult resumed =
+      Tpn(CalibrateArgs(killed.string(), 3) + " --no-sensitivity --resume", s.dir());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming the genetic search after generation 0"), std::string::npos)
+      << resumed.out;
+  const nlohmann::json a = ReadJson(s.dir() / "whole/summary.json");
+  const nlohmann::json b = ReadJson(killed / "summary.json");
+  ASSERT_EQ(a["parameters"].size(), b["parameters"].size());
+  for (std::size_t i = 0; i < a["parameters"].size(); ++i) {
+    const double x = a["parameters"][i]["calibrated"].get<double>();
+    const double y = b["parameters"][i]["calibrated"].get<double>();
+    EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << a["parameters"][i]["name"];
+  }
+  EXPECT_FALSE(fs::exists(killed / "ga_state.json"));  // complete: removed
+}
+
+TEST(TpnCli, CalibrateStiffnessRejectsBadFootprintsAndOptionsWithExitTwo) {
+  Scratch s("calibrate_bad");
+  s.Write("bad.csv", "load_N,length_mm,width_mm,area_mm2\n1980,110,-75,7800\n");
+  CommandResult r = Tpn("calibrate stiffness --footprints bad.csv --preset quick --out o", s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.csv:2: key 'width_mm' = -75"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "o"));
+  r = Tpn("calibrate stiffness --footprints missing.csv --preset quick --out o", s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing.csv"), std::string::npos) << r.err;
+  r = Tpn("calibrate stiffness --footprints '" +
+              Source("data/measurements/footprints_table_3_4.csv") + "' --method simplex --out o",
+          s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ga, ceres, ipopt or ga+ipopt"), std::string::npos) << r.err;
+  r = Tpn("calibrate stiffness --footprints '" +
+              Source("data/measurements/footprints_table_3_4.csv") + "' --population 7 --out o",
+          s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("population = 7"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "o"));
+  // A checkpoint written by other inputs is refused.
+  fs::create_directories(s.dir() / "o");
+  s.Write("o/ga_state.json", "{\"inputs\": \"something else\"}\n");
+  r = Tpn("calibrate stiffness --footprints '" +
+              Source("data/measurements/footprints_table_3_4.csv") +
+              "' --preset quick --resume --out o",
+          s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("other inputs"), std::string::npos) << r.err;
+}
+
 }  // namespace

@@ -1,0 +1,14 @@
+# tpn::calibrate — the calibration layer (DESIGN.md §4): measured footprints, the footprint
+# objective of Eq 3.38, the genetic search (pagmo sga, Table 3.2) and the gradient refinements
+# (Ceres least squares, Ipopt epigraph minimax). Headers are included as "calibrate/<name>.hpp".
+tpn_add_module(NAME calibrate
+  INCLUDE_ROOT "${PROJECT_SOURCE_DIR}"
+  SOURCES
+    measured_footprints.cpp
+    stiffness_parameters.cpp
+    footprint_objective.cpp
+    genetic.cpp
+    stiffness_calibration.cpp
+    refine.cpp
+  DEPS tpn::contact tpn::structure tpn::pavement tpn::core tpn::io Eigen3::Eigen TBB::tbb
+  PRIVATE_DEPS fmt::fmt Pagmo::pagmo Ceres::ceres PkgConfig::IPOPT)
