@@ -5,6 +5,10 @@ project(tpn VERSION 0.1.0 DESCRIPTION "Tire-pavement noise simulator" LANGUAGES 
 option(TPN_WITH_MPI "Build MPI distribution of study cases (studies module)" OFF)
 option(TPN_BUILD_TESTS "Build the GoogleTest suites under tests/" ON)
 option(TPN_BUILD_BENCH "Build the benchmarks under bench/" ON)
+# Debian 12's libceres needs libspqr (GPL-2+) and libcholmod with its GPL Supernodal module; tpn is
+# Apache-2.0 and links nothing GPL-only, so the Ceres refinement of the calibration is built only
+# on request, against a Ceres built without SuiteSparse.
+option(TPN_WITH_CERES "Ceres least-squares refinement in tpn::calibrate (needs a Ceres without SuiteSparse)" OFF)
 set(TPN_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers passed to -fsanitize= (e.g. address,undefined); empty for none")
 

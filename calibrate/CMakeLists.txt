@@ -1,6 +1,6 @@
 # tpn::calibrate — the calibration layer (DESIGN.md §4): measured footprints, the footprint
 # objective of Eq 3.38, the genetic search (pagmo sga, Table 3.2) and the gradient refinements
-# (Ceres least squares, Ipopt epigraph minimax). Headers are included as "calibrate/<name>.hpp".
+# (Ceres least squares when TPN_WITH_CERES, Ipopt epigraph minimax). Headers are included as "calibrate/<name>.hpp".
 tpn_add_module(NAME calibrate
   INCLUDE_ROOT "${PROJECT_SOURCE_DIR}"
   SOURCES
@@ -11,4 +11,8 @@ tpn_add_module(NAME calibrate
     stiffness_calibration.cpp
     refine.cpp
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core tpn::io Eigen3::Eigen TBB::tbb
-  PRIVATE_DEPS fmt::fmt Pagmo::pagmo Ceres::ceres PkgConfig::IPOPT)
+  PRIVATE_DEPS fmt::fmt Pagmo::pagmo PkgConfig::IPOPT)
+if(TPN_WITH_CERES)
+  target_link_libraries(tpn_calibrate PRIVATE Ceres::ceres)
+  target_compile_definitions(tpn_calibrate PRIVATE TPN_WITH_CERES=1)
+endif()

@@ -1,6 +1,8 @@
 #include "calibrate/refine.hpp"
 
+#if TPN_WITH_CERES
 #include <ceres/ceres.h>
+#endif
 #include <fmt/format.h>
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -78,6 +80,7 @@ void RequireStart(const FootprintObjective& objective, Probe& probe, const std::
   }
 }
 
+#if TPN_WITH_CERES
 // ---- Ceres ----
 
 class FootprintCost : public ceres::CostFunction {
@@ -128,13 +131,16 @@ class CeresProgress : public ceres::IterationCallback {
   const calibrate::IterationCallback& callback_;
 };
 
+#endif  // TPN_WITH_CERES
+
 // ---- Ipopt ----
 
-class EpigraphNlp : public Ipopt::TNLP {
+// Over (x, t) for the minimax's epigraph, over x alone for ½Σe²; Eq 3.4's two rows either way.
+class FootprintNlp : public Ipopt::TNLP {
  public:
-  EpigraphNlp(const FootprintObjective& objective, Probe& probe, std::vector<double> start,
-              const RefineOptions& options, std::vector<RefineIteration>& history,
-              const IterationCallback& callback)
+  FootprintNlp(const FootprintObjective& objective, Probe& probe, std::vector<double> start,
+               const RefineOptions& options, std::vector<RefineIteration>& history,
+               const IterationCallback& callback)
       : objective_(objective),
         probe_(probe),
         start_(std::move(start)),
@@ -144,9 +150,9 @@ class EpigraphNlp : public Ipopt::TNLP {
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = static_cast<Ipopt::Index>(N() + 1);
-    m = static_cast<Ipopt::Index>(2 * R() + 2);
-    nnz_jac_g = static_cast<Ipopt::Index>(2 * R() * (N() + 1) + 2 * N());
+    n = static_cast<Ipopt::Index>(N() + T());
+    m = static_cast<Ipopt::Index>(E() + 2);
+    nnz_jac_g = static_cast<Ipopt::Index>(E() * (N() + 1) + 2 * N());
     nnz_h_lag = 0;
     index_style = C_STYLE;
     return true;
@@ -158,15 +164,17 @@ class EpigraphNlp : public Ipopt::TNLP {
       x_l[j] = objective_.parameters()[j].lower;
       x_u[j] = objective_.parameters()[j].upper;
     }
-    x_l[N()] = 0.0;  // t ≥ 0
-    x_u[N()] = 1e19;
-    for (std::size_t i = 0; i < 2 * R(); ++i) {
+    if (T() == 1) {
+      x_l[N()] = 0.0;  // t ≥ 0
+      x_u[N()] = 1e19;
+    }
+    for (std::size_t i = 0; i < E(); ++i) {
       g_l[i] = -1e19;  // e_i − t ≤ 0 and −e_i − t ≤ 0
       g_u[i] = 0.0;
     }
     for (std::size_t k = 0; k < 2; ++k) {
-      g_l[2 * R() + k] = 0.0;  // Eq 3.4: 0 ≤ ν²E2/E1 ≤ margin²
-      g_u[2 * R() + k] = options_.poisson_margin * options_.poisson_margin;
+      g_l[E() + k] = 0.0;  // Eq 3.4: 0 ≤ ν²E2/E1 ≤ margin²
+      g_u[E() + k] = options_.poisson_margin * options_.poisson_margin;
     }
     return true;
   }
@@ -176,17 +184,33 @@ class EpigraphNlp : public Ipopt::TNLP {
     if (!init_x) return false;
     const Evaluation& e = probe_.At(start_);
     for (std::size_t j = 0; j < N(); ++j) x[j] = e.x[j];
-    x[N()] = 1.05 * e.Worst();  // strictly feasible in t
+    if (T() == 1) x[N()] = 1.05 * e.Worst();  // strictly feasible in t
     return true;
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
-    f = x[N()];
+    if (T() == 1) {
+      f = x[N()];
+      return true;
+    }
+    const Evaluation& e = probe_.At(std::vector<double>(x, x + N()));
+    if (!e.converged) return false;
+    f = 0.5 * e.SumSquares();
     return true;
   }
-  bool eval_grad_f(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number* grad) override {
-    for (std::size_t j = 0; j < N(); ++j) grad[j] = 0.0;
-    grad[N()] = 1.0;
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad) override {
+    if (T() == 1) {
+      for (std::size_t j = 0; j < N(); ++j) grad[j] = 0.0;
+      grad[N()] = 1.0;
+      return true;
+    }
+    const std::vector<double> p(x, x + N());
+    const Evaluation& e = probe_.At(p);
+    if (!e.converged) return false;
+    const Eigen::VectorXd g =
+        probe_.JacobianAt(p).transpose() *
+        Eigen::Map<const Eigen::VectorXd>(e.residuals.data(), static_cast<Eigen::Index>(R()));
+    for (std::size_t j = 0; j < N(); ++j) grad[j] = g(static_cast<Eigen::Index>(j));
     return true;
   }
 
@@ -194,14 +218,16 @@ class EpigraphNlp : public Ipopt::TNLP {
     const std::vector<double> k(x, x + N());
     const Evaluation& e = probe_.At(k);
     if (!e.converged) return false;  // Ipopt cuts its step
-    const double t = x[N()];
-    for (std::size_t i = 0; i < R(); ++i) {
-      g[2 * i] = e.residuals[i] - t;
-      g[2 * i + 1] = -e.residuals[i] - t;
+    if (T() == 1) {
+      const double t = x[N()];
+      for (std::size_t i = 0; i < R(); ++i) {
+        g[2 * i] = e.residuals[i] - t;
+        g[2 * i + 1] = -e.residuals[i] - t;
+      }
     }
     const std::vector<double> nu = PoissonConstraints(objective_.parameters(), k);
-    g[2 * R()] = nu[0];
-    g[2 * R() + 1] = nu[1];
+    g[E()] = nu[0];
+    g[E() + 1] = nu[1];
     return true;
   }
 
@@ -209,7 +235,7 @@ class EpigraphNlp : public Ipopt::TNLP {
                   Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
     Ipopt::Index k = 0;
     if (values == nullptr) {  // the structure: residual rows dense in (x, t); Eq 3.4 rows in x
-      for (std::size_t i = 0; i < 2 * R(); ++i) {
+      for (std::size_t i = 0; i < E(); ++i) {
         for (std::size_t j = 0; j <= N(); ++j) {
           rows[k] = static_cast<Ipopt::Index>(i);
           cols[k++] = static_cast<Ipopt::Index>(j);
@@ -217,7 +243,7 @@ class EpigraphNlp : public Ipopt::TNLP {
       }
       for (std::size_t c = 0; c < 2; ++c) {
         for (std::size_t j = 0; j < N(); ++j) {
-          rows[k] = static_cast<Ipopt::Index>(2 * R() + c);
+          rows[k] = static_cast<Ipopt::Index>(E() + c);
           cols[k++] = static_cast<Ipopt::Index>(j);
         }
       }
@@ -226,7 +252,7 @@ class EpigraphNlp : public Ipopt::TNLP {
     const std::vector<double> p(x, x + N());
     if (!probe_.At(p).converged) return false;
     const Eigen::MatrixXd& J = probe_.JacobianAt(p);
-    for (std::size_t i = 0; i < R(); ++i) {
+    for (std::size_t i = 0; i < E() / 2; ++i) {
       for (int sign : {1, -1}) {
         for (std::size_t j = 0; j < N(); ++j) {
           values[k++] = sign * J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
@@ -265,6 +291,12 @@ class EpigraphNlp : public Ipopt::TNLP {
  private:
   [[nodiscard]] std::size_t N() const { return objective_.parameters().size(); }
   [[nodiscard]] std::size_t R() const { return objective_.ResidualCount(); }
+  // 1 if t is a variable (the epigraph), else 0.
+  [[nodiscard]] std::size_t T() const {
+    return options_.ipopt_objective == ObjectiveKind::kMinimax ? 1 : 0;
+  }
+  // Rows of the epigraph's ±e_i − t ≤ 0 (none for least squares).
+  [[nodiscard]] std::size_t E() const { return 2 * R() * T(); }
 
   const FootprintObjective& objective_;
   Probe& probe_;
@@ -326,8 +358,27 @@ bool RefineOptions::IsValid(std::string* why) const {
   return true;
 }
 
+bool CeresAvailable() {
+#if TPN_WITH_CERES
+  return true;
+#else
+  return false;
+#endif
+}
+
 RefineResult RefineCeres(const FootprintObjective& objective, const std::vector<double>& start,
                          const RefineOptions& options, const IterationCallback& on_iteration) {
+#if !TPN_WITH_CERES
+  (void)objective;
+  (void)start;
+  (void)options;
+  (void)on_iteration;
+  throw core::InputError(core::ValueError(
+      "method", "ceres", "this tpn was built without Ceres",
+      "ga, ipopt or ga+ipopt; or rebuild with -DTPN_WITH_CERES=ON against a Ceres built without "
+      "SuiteSparse (Debian 12's libceres links the GPL-2+ libspqr and libcholmod's GPL Supernodal "
+      "module, which the Apache-2.0 tpn does not link)"));
+#else
   RequireValid(options);
   Probe probe(objective, ObjectiveKind::kLeastSquares);
   RequireStart(objective, probe, start);
@@ -356,16 +407,17 @@ RefineResult RefineCeres(const FootprintObjective& objective, const std::vector<
       "Ceres: {} ({})", ceres::TerminationTypeToString(summary.termination_type), summary.message);
   result.best = probe.Best();
   return result;
+#endif
 }
 
 RefineResult RefineIpopt(const FootprintObjective& objective, const std::vector<double>& start,
                          const RefineOptions& options, const IterationCallback& on_iteration) {
   RequireValid(options);
-  Probe probe(objective, ObjectiveKind::kMinimax);
+  Probe probe(objective, options.ipopt_objective);
   RequireStart(objective, probe, start);
   RefineResult result;
-  Ipopt::SmartPtr<EpigraphNlp> nlp =
-      new EpigraphNlp(objective, probe, start, options, result.history, on_iteration);
+  Ipopt::SmartPtr<FootprintNlp> nlp =
+      new FootprintNlp(objective, probe, start, options, result.history, on_iteration);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner

@@ -4,7 +4,10 @@
 // parallel):
 //   - Ceres: bounded nonlinear least squares, min Σ e² (Levenberg–Marquardt, dense QR). Eq 3.4 is
 //     kept by the objective's projection (ProjectAdmissible): a step past it is evaluated on it.
-//   - Ipopt: the epigraph form of Eq 3.38's minimax, over (x, t):
+//   - Ipopt, ObjectiveKind::kLeastSquares: min ½Σe² over x, Eq 3.4 as constraints (the
+//     least-squares refinement of a build without Ceres);
+//   - Ipopt, ObjectiveKind::kMinimax (default): the epigraph form of Eq 3.38's minimax, over (x,
+//   t):
 //       min t   s.t.  −t ≤ e_i(x) ≤ t for every residual,  ν²E2/E1 ≤ margin² per group (Eq 3.4),
 //                     bounds on x,
 //     interior point with a limited-memory Hessian (the residuals' second derivatives are not
@@ -30,6 +33,8 @@ struct RefineOptions {
   double tolerance = 1e-4;
   // Eq 3.4 with a margin: ν²E2/E1 ≤ margin², as ProjectAdmissible.
   double poisson_margin = 0.98;
+  // What Ipopt minimises: the minimax's epigraph (Eq 3.38) or ½Σe².
+  ObjectiveKind ipopt_objective = ObjectiveKind::kMinimax;
 
   bool IsValid(std::string* why) const;
 };
@@ -50,6 +55,11 @@ struct RefineResult {
 };
 
 using IterationCallback = std::function<void(const RefineIteration&)>;
+
+// Whether this build has the Ceres refinement (CMake option TPN_WITH_CERES, off by default:
+// Debian 12's libceres needs the GPL-2+ libspqr and libcholmod's GPL Supernodal module, and tpn
+// links nothing GPL-only). Without it RefineCeres throws core::InputError saying so.
+bool CeresAvailable();
 
 // Throw core::InputError for invalid options; core::NumericalError if the footprint at `start`
 // does not converge.

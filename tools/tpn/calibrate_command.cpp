@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "calibrate/measured_footprints.hpp"
+#include "calibrate/refine.hpp"
 #include "calibrate/stiffness_calibration.hpp"
 #include "calibration_report.hpp"
 #include "cli_options.hpp"
@@ -409,7 +410,8 @@ Runner AddCalibrateCommand(CLI::App& app) {
       "largest relative error of √area, width and length over the loads) by a genetic search\n"
       "(pagmo sga, Table 3.2: population 80, crossover 0.8, mutation 0.1, initial population\n"
       "±20 % around the expected constants, bounds ±90 %) and/or a gradient refinement (Ceres\n"
-      "least squares; Ipopt on the epigraph form with Eq 3.4 as constraints). On the standard\n"
+      "least squares, when built with it; Ipopt on the epigraph form with Eq 3.4 as constraints).\n"
+      "On the standard "
       "mesh the genetic search runs on the quick mesh, shifted by the two meshes' difference at\n"
       "the start (--search-preset). Writes calibrated_tire.toml, calibration.csv,\n"
       "comparison.csv, summary.json and calibration_report.html.");
@@ -432,7 +434,11 @@ Runner AddCalibrateCommand(CLI::App& app) {
   st->add_option("--patch-grading", a->patch_grading,
                  "Circumferential grading of the answer's mesh towards the patch, 0 to 0.9")
       ->capture_default_str();
-  st->add_option("--method", a->method, "ga, ceres, ipopt or ga+ipopt")->capture_default_str();
+  st->add_option("--method", a->method,
+                 calibrate::CeresAvailable()
+                     ? "ga, ceres, ipopt or ga+ipopt"
+                     : "ga, ipopt or ga+ipopt (ceres: this build has no Ceres, TPN_WITH_CERES)")
+      ->capture_default_str();
   st->add_option("--objective", a->objective,
                  "Of the genetic search: minimax (Eq 3.38) or least-squares")
       ->capture_default_str();
@@ -459,7 +465,7 @@ Runner AddCalibrateCommand(CLI::App& app) {
       "  tpn calibrate stiffness --footprints data/measurements/footprints_table_3_4.csv "
       "--out results/cal\n"
       "  tpn calibrate stiffness --footprints data/measurements/footprints_table_3_4.csv "
-      "--preset quick --method ceres");
+      "--preset quick --method ipopt");
   return [st, a]() -> int {
     if (st->parsed()) return RunStiffness(*a);
     return core::kExitInternalError;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "calibrate/genetic.hpp"
+#include "calibrate/refine.hpp"
 #include "calibrate/stiffness_calibration.hpp"
 #include "contact/rolling.hpp"
 #include "core/case.hpp"
@@ -94,6 +95,10 @@ StiffnessCalibrationResult RunAndCheck(Method method) {
 class EveryMethod : public ::testing::TestWithParam<Method> {};
 
 TEST_P(EveryMethod, HalvesTheWorstErrorOnTheSmallProblem) {
+  if (GetParam() == Method::kCeres && !CeresAvailable()) {
+    GTEST_SKIP() << "built without Ceres (TPN_WITH_CERES=OFF: Debian's libceres links GPL-2+ "
+                    "SuiteSparse modules)";
+  }
   const StiffnessCalibrationResult r = RunAndCheck(GetParam());
   const std::string expected_stage = GetParam() == Method::kCeres ? "ceres"
                                      : GetParam() == Method::kGa  ? "ga"
