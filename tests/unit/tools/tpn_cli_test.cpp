@@ -384,6 +384,25 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
   return levels;
 }
 
+// Runs the shell `command` and kills it (SIGKILL) as soon as `file` exists; returns its wait
+// status (WIFSIGNALED if it was killed, WIFEXITED if it ended first).
+int RunUntilFileAppears(const std::string& command, const fs::path& file) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int raw = 0;
+  if (pid < 0) return raw;
+  while (!fs::exists(file)) {
+    if (waitpid(pid, &raw, WNOHANG) == pid) return raw;
+    usleep(2000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &raw, 0);
+  return raw;
+}
+
 TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   // The test: the quick case rolled 0.5 revolution by the structure alone, then 0.25 +
   // 0.05 with the air (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and
@@ -400,25 +419,7 @@ TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   const fs::path killed = s.dir() / "killed";
   const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " + args + "'" +
                               killed.string() + "' --checkpoint-every 1800 >/dev/null 2>&1";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int raw = 0;
-  bool exited = false;
-  while (!fs::exists(killed / "checkpoint.tpnck")) {
-    if (waitpid(pid, &raw, WNOHANG) == pid) {
-      exited = true;
-      break;
-    }
-    usleep(2000);
-  }
-  if (!exited) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &raw, 0);
-  }
+  const int raw = RunUntilFileAppears(command, killed / "checkpoint.tpnck");
   ASSERT_TRUE(WIFSIGNALED(raw)) << "the run ended before its checkpoint appeared";
   ASSERT_FALSE(fs::exists(killed / "spectra.csv")) << "killed after it had finished";
 
@@ -1118,25 +1119,7 @@ TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationResumesToTheSameAnswer) {
   const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " +
                               CalibrateArgs(killed.string(), 3) +
                               " --no-sensitivity >/dev/null 2>&1";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int raw = 0;
-  bool exited = false;
-  while (!fs::exists(killed / "ga_state.json")) {
-    if (waitpid(pid, &raw, WNOHANG) == pid) {
-      exited = true;
-      break;
-    }
-    usleep(2000);
-  }
-  if (!exited) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &raw, 0);
-  }
+  const int raw = RunUntilFileAppears(command, killed / "ga_state.json");
   ASSERT_TRUE(WIFSIGNALED(raw)) << "the calibration ended before its first checkpoint";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
   const CommandResult resumed =
