@@ -5,5 +5,5 @@ tpn_add_gtest(NAME unit_calibrate
     measured_footprints_test.cpp
     stiffness_parameters_test.cpp
     methods_test.cpp
-  DEPS tpn::calibrate tpn::tire tpn::core fmt::fmt
+  DEPS tpn::calibrate tpn::tire tpn::core fmt::fmt TBB::tbb
   LABELS unit)

@@ -3,6 +3,7 @@
 // helper runs each method the same way; the genetic search is also checked for its parallel
 // two-pass evaluation (no lookup misses), elitism and an exact resume.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <filesystem>
 
@@ -147,6 +148,31 @@ TEST(GeneticSearch, ParallelPassesFindEveryOffspringKeepTheBestAndResumeExactly)
   EXPECT_EQ(resumed.state.x, whole.state.x);
   EXPECT_EQ(resumed.state.f, whole.state.f);
   EXPECT_EQ(resumed.best.x, whole.best.x);
+}
+
+TEST(GeneticSearch, OneAndTwoThreadsGiveTheSameSearch) {
+  // The standard: results do not depend on the thread count beyond round-off. Each candidate's
+  // footprint is solved on one thread and the search's randomness does not see the threads, so
+  // one generation of 12 gives the same population either way (to 1e-12 relative).
+  const SmallProblem& p = Problem();
+  FootprintObjectiveOptions fo;
+  fo.footprint.contact = contact::ContactOptionsOf(p.c);
+  const FootprintObjective objective(p.c, p.measured, p.parameters, fo);
+  GeneticOptions o = SmallOptions(Method::kGa).genetic;
+  o.max_generations = 1;
+  auto run = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return RunGenetic(objective, o);
+  };
+  const GeneticResult one = run(1);
+  const GeneticResult two = run(2);
+  ASSERT_EQ(one.state.f.size(), two.state.f.size());
+  for (std::size_t i = 0; i < one.state.f.size(); ++i) {
+    EXPECT_NEAR(two.state.f[i], one.state.f[i], 1e-12 * std::abs(one.state.f[i])) << i;
+    for (std::size_t j = 0; j < one.state.x[i].size(); ++j) {
+      EXPECT_NEAR(two.state.x[i][j], one.state.x[i][j], 1e-12) << i << ", " << j;
+    }
+  }
 }
 
 }  // namespace
