@@ -30,6 +30,13 @@ struct SmallProblem {
   std::vector<MeasuredFootprint> measured;
 };
 
+// The objective's options for a case: its contact law (as `tpn calibrate stiffness` sets them).
+FootprintObjectiveOptions OptionsFor(const core::Case& c) {
+  FootprintObjectiveOptions o;
+  o.footprint.contact = contact::ContactOptionsOf(c);
+  return o;
+}
+
 const SmallProblem& Problem() {
   static const SmallProblem p = [] {
     SmallProblem s;
@@ -42,12 +49,11 @@ const SmallProblem& Problem() {
     s.parameters = StiffnessParameters(s.expected, {});
     // Known constants: the tread softer in shear and across, the sidewall stiffer in shear.
     s.truth = {1.0, 1.3, 0.6, 1.0, 1.0, 1.0, 1.4, 1.0};
-    // "Measured" = the model's own footprints at the truth.
-    std::vector<MeasuredFootprint> placeholder{{2000.0, 0.1, 0.1, 0.005},
-                                               {3500.0, 0.1, 0.1, 0.005}};
-    FootprintObjectiveOptions o;
-    o.footprint.contact = contact::ContactOptionsOf(s.c);
-    const FootprintObjective model(s.c, placeholder, s.parameters, o);
+    // "Measured" = the model's own footprints at the truth; only the loads of `loads_only` are
+    // used (its sizes just have to be valid).
+    const std::vector<MeasuredFootprint> loads_only{{2000.0, 0.1, 0.1, 0.005},
+                                                    {3500.0, 0.1, 0.1, 0.005}};
+    const FootprintObjective model(s.c, loads_only, s.parameters, OptionsFor(s.c));
     const Evaluation at_truth = model.Evaluate(s.truth);
     EXPECT_TRUE(at_truth.converged) << at_truth.failure;
     for (const SimulatedFootprint& f : at_truth.footprints) {
@@ -118,9 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Calibration, EveryMethod,
 
 TEST(GeneticSearch, ParallelPassesFindEveryOffspringKeepTheBestAndResumeExactly) {
   const SmallProblem& p = Problem();
-  FootprintObjectiveOptions fo;
-  fo.footprint.contact = contact::ContactOptionsOf(p.c);
-  const FootprintObjective objective(p.c, p.measured, p.parameters, fo);
+  const FootprintObjective objective(p.c, p.measured, p.parameters, OptionsFor(p.c));
   GeneticOptions o = SmallOptions(Method::kGa).genetic;
   o.max_generations = 3;
   GeneticState after_one;
@@ -155,9 +159,7 @@ TEST(GeneticSearch, OneAndTwoThreadsGiveTheSameSearch) {
   // footprint is solved on one thread and the search's randomness does not see the threads, so
   // one generation of 12 gives the same population either way (to 1e-12 relative).
   const SmallProblem& p = Problem();
-  FootprintObjectiveOptions fo;
-  fo.footprint.contact = contact::ContactOptionsOf(p.c);
-  const FootprintObjective objective(p.c, p.measured, p.parameters, fo);
+  const FootprintObjective objective(p.c, p.measured, p.parameters, OptionsFor(p.c));
   GeneticOptions o = SmallOptions(Method::kGa).genetic;
   o.max_generations = 1;
   auto run = [&](int threads) {
