@@ -28,9 +28,11 @@ tpn_add_gtest(NAME verification_coupling
   DEPS tpn::fsi tpn::core
   LABELS verification)
 
-# The stiffness calibration recovers the constants that footprints determine (quick mesh, ≈ 1 min).
+# The stiffness calibration recovers the constants that footprints determine (quick mesh, ≈ 1 min);
+# the friction calibration meets a level the model made at a known μ (quick, ≈ 100 s).
 tpn_add_gtest(NAME verification_calibrate
   SOURCES
     calibrate_identifiability_test.cpp
+    calibrate_friction_test.cpp
   DEPS tpn::calibrate tpn::core fmt::fmt
   LABELS verification)

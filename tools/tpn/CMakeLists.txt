@@ -3,7 +3,8 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tpn_version.
 add_executable(tpn main.cpp cli_options.cpp check_command.cpp spectrum_command.cpp mesh_command.cpp modes_command.cpp frf_command.cpp footprint_command.cpp roll_command.cpp air_command.cpp air_outputs.cpp rolling_outputs.cpp run_command.cpp verify_command.cpp
                    verify_checks.cpp verify_structure.cpp verify_contact.cpp verify_acoustics.cpp
                    verification_report.cpp vtk_convert.cpp report.cpp report_inputs.cpp
-                   report_figures.cpp report_command.cpp calibrate_command.cpp calibration_report.cpp)
+                   report_figures.cpp report_command.cpp calibrate_command.cpp calibration_report.cpp
+                   calibrate_friction.cpp)
 # The contact suite of `tpn verify` rolls the quick case's tire unless --tire-case names another.
 target_compile_definitions(tpn PRIVATE
   TPN_DEFAULT_TIRE_CASE="${PROJECT_SOURCE_DIR}/data/cases/quick_70kmh.toml"

@@ -401,7 +401,9 @@ int RunStiffness(const StiffnessArgs& a) {
 
 Runner AddCalibrateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "calibrate", "Calibration: tire stiffness from measured footprints (`calibrate stiffness`).");
+      "calibrate",
+      "Calibration: tire stiffness from measured footprints (`calibrate stiffness`), effective\n"
+      "friction from a measured noise level (`calibrate friction`).");
   cmd->require_subcommand(1);
   auto* st = cmd->add_subcommand(
       "stiffness",
@@ -466,9 +468,10 @@ Runner AddCalibrateCommand(CLI::App& app) {
       "--out results/cal\n"
       "  tpn calibrate stiffness --footprints data/measurements/footprints_table_3_4.csv "
       "--preset quick --method ipopt");
-  return [st, a]() -> int {
+  const Runner friction = AddCalibrateFrictionSubcommand(*cmd);
+  return [st, a, friction]() -> int {
     if (st->parsed()) return RunStiffness(*a);
-    return core::kExitInternalError;
+    return friction();  // the one other subcommand: require_subcommand(1) parsed it
   };
 }
 

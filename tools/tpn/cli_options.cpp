@@ -1,5 +1,7 @@
 #include "cli_options.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <utility>
 
@@ -24,6 +26,22 @@ void ApplyPresetOption(const std::string& name, core::MeshSpec& mesh) {
     }
   }
   throw OptionError("--preset", name, "unknown mesh preset", "quick, standard or fine");
+}
+
+// The band the quick preset's 30 000 air cells carry at 10 cells per wavelength (≈ 1.1 kHz
+// around the standard tire): `--preset quick` on a case made for a finer grid lowers its fmax
+// to this, saying so, rather than refusing to run.
+constexpr double kQuickPresetFmax_Hz = 1000.0;
+
+void ApplyRunPresetOption(const std::string& name, core::Case& c) {
+  ApplyPresetOption(name, c.mesh);
+  if (name == "quick" && c.run.fmax_Hz > kQuickPresetFmax_Hz) {
+    fmt::print(
+        "note: --preset quick: the band is cut from {:g} to {:g} Hz (30 000 air cells carry 10 "
+        "cells per wavelength to ≈ 1.1 kHz; the standard preset carries the case's band)\n",
+        c.run.fmax_Hz, kQuickPresetFmax_Hz);
+    c.run.fmax_Hz = kQuickPresetFmax_Hz;
+  }
 }
 
 std::unique_ptr<tbb::global_control> ThreadLimit(int threads) {

@@ -26,8 +26,9 @@ int RunTpn(int argc, char** argv) {
       "it, one- or two-way coupled: spectra and dB(A) at the microphones, and report.html),\n"
       "`report` (remake report.html from a run's results folder) and `verify` (the structure,\n"
       "contact, acoustics and coupling suites against published and analytic references, and\n"
-      "verification_report.html), and `calibrate stiffness` (the tire's stiffness fitted to\n"
-      "measured footprints). `tpn COMMAND --help` describes each."};
+      "verification_report.html), `calibrate stiffness` (the tire's stiffness fitted to\n"
+      "measured footprints) and `calibrate friction` (the effective friction fitted to a\n"
+      "measured level). `tpn COMMAND --help` describes each."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;

@@ -125,11 +125,6 @@ double OrCase(double override_value, double case_value) {
   return override_value >= 0 ? override_value : case_value;
 }
 
-// The band the quick preset's 30 000 air cells carry at 10 cells per wavelength (≈ 1.1 kHz
-// around the standard tire): `--preset quick` on a case made for a finer grid lowers its fmax
-// to this, saying so, rather than refusing to run.
-constexpr double kQuickPresetFmax_Hz = 1000.0;
-
 int RunRunCommand(const RunArgs& given) {
   const auto t0 = std::chrono::steady_clock::now();
   if (given.resume.empty() && given.case_file.empty())
@@ -140,14 +135,7 @@ int RunRunCommand(const RunArgs& given) {
   const RunArgs args = given.resume.empty() ? given : ResumedArgs(given);
   const auto threads = ThreadLimit(args.threads);
   core::Case c = core::LoadCase(args.case_file);
-  ApplyPresetOption(args.preset, c.mesh);
-  if (args.preset == "quick" && c.run.fmax_Hz > kQuickPresetFmax_Hz) {
-    fmt::print(
-        "note: --preset quick: the band is cut from {:g} to {:g} Hz (30 000 air cells carry 10 "
-        "cells per wavelength to ≈ 1.1 kHz; the standard preset carries the case's band)\n",
-        c.run.fmax_Hz, kQuickPresetFmax_Hz);
-    c.run.fmax_Hz = kQuickPresetFmax_Hz;
-  }
+  ApplyRunPresetOption(args.preset, c);
   if (args.spl_map) c.output.spl_map = true;
   if (args.revolutions == 0 || args.revolutions < -1)
     throw OptionError("--revolutions", fmt::format("{:g}", args.revolutions), "out of range",

@@ -1171,3 +1171,83 @@ TEST(TpnCli, CalibrateStiffnessRejectsBadFootprintsAndOptionsWithExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string FrictionArgs(const std::string& out) {
+  // Out of reach (150 dB(A)): the search runs its two evaluations (0.7, then 0.8: a level too
+  // quiet is looked for at higher friction first) and ends
+  // without a match. 0.25 revolution settled with the air and 0.5 recorded: ≈ 20 s a run.
+  return "calibrate friction --case '" + Source("data/cases/quick_70kmh.toml") +
+         "' --measured-dBA 150 --starts 0.7 --max-evaluations 2 --settle-revolutions 0.25 "
+         "--revolutions 0.5 --threads 2 --out '" +
+         out + "'";
+}
+
+TEST(TpnCli, CalibrateFrictionKilledAfterARunResumesWithoutRepeatingItAndReportsNoMatch) {
+  // Issue 7: every evaluation is reported and kept; a killed search resumes from the levels it
+  // computed; a level out of reach ends with exit 1 and the closest friction named.
+  Scratch s("friction_resume");
+  const fs::path killed = s.dir() / "killed";
+  const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " +
+                              FrictionArgs(killed.string()) + " >/dev/null 2>&1";
+  const int raw = RunUntilFileAppears(command, killed / "friction_state.json");
+  ASSERT_TRUE(WIFSIGNALED(raw)) << "the search ended before its first level was kept";
+  ASSERT_FALSE(fs::exists(killed / "summary.json"));
+
+  const CommandResult r = Tpn(FrictionArgs(killed.string()) + " --resume", s.dir());
+  EXPECT_EQ(r.status, 1) << r.err;  // no match
+  EXPECT_NE(r.out.find("resuming: 1 levels already computed"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("at μ = 0.7000 ..."), std::string::npos) << r.out;  // not run again
+  EXPECT_NE(r.out.find("run 1 at μ = 0.8000 ..."), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("start 0.7, step 0: μ = 0.7000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no friction in [0, 1.5] matches 150.0 dB(A) within 3 dB"),
+            std::string::npos)
+      << r.out;
+  const nlohmann::json j = ReadJson(killed / "summary.json");
+  EXPECT_FALSE(j["matched"].get<bool>());
+  EXPECT_EQ(j["runs"].get<int>(), 2);
+  ASSERT_EQ(j["starts"].size(), 1U);
+  EXPECT_EQ(j["starts"][0]["stop"].get<std::string>(), "2 evaluations, the limit");
+  // The level is the quick case's CPX rear level without the tones: ≈ 86 dB(A) (86.4 at 0.7).
+  const double level = j["level_dBA"].get<double>();
+  EXPECT_GT(level, 70.0);
+  EXPECT_LT(level, 100.0);
+  const std::string csv = ReadFile(killed / "friction_calibration.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header and two evaluations
+  EXPECT_NE(csv.find("start,step,friction,level_dBA,gap_dB"), std::string::npos) << csv;
+  EXPECT_NE(ReadFile(killed / "friction_calibration.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(killed / "friction_state.json"));  // complete: removed
+}
+
+TEST(TpnCli, CalibrateFrictionRejectsBadInputsWithExitTwoAndWritesNothing) {
+  Scratch s("friction_bad");
+  const std::string quick = "--case '" + Source("data/cases/quick_70kmh.toml") + "' ";
+  const std::pair<std::string, std::string> cases[] = {
+      {quick + "--measured-dBA nan", "key '--measured-dBA' = nan: out of range"},
+      {quick + "--measured-dBA 88 --starts 2", "start 2: within the bounds [0, 1.5]"},
+      {quick + "--measured-dBA 88 --tolerance-dB 0", "tolerance_dB: > 0 dB"},
+      {quick + "--measured-dBA 88 --microphone nowhere",
+       "key 'microphone' = nowhere: not a microphone of the case; accepted: one of the "
+       "case's: cpx_rear, cpx_front"},
+      {quick + "--measured-dBA 88 --revolutions 0", "key 'revolutions' = 0: out of range"},
+      {"--case '" + Source("data/cases/in_air_70kmh.toml") + "' --measured-dBA 88",
+       "a case in air (operating.in_air): no friction acts"},
+      {"--case missing.toml --measured-dBA 88", "missing.toml"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandResult r = Tpn("calibrate friction " + args + " --out o", s.dir());
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(s.dir() / "o")) << args;
+  }
+  // A state written by another search is refused.
+  fs::create_directories(s.dir() / "o");
+  s.Write("o/friction_state.json", "{\"inputs\": \"something else\", \"evaluations\": []}\n");
+  const CommandResult r =
+      Tpn("calibrate friction " + quick + "--measured-dBA 88 --resume --out o", s.dir());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("written by a friction search of another case"), std::string::npos) << r.err;
+}
+
+}  // namespace
