@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -40,10 +41,15 @@ struct FrictionArgs {
 
 const char* kStateFile = "friction_state.json";
 
-// What the levels of a resumed search must have been computed with.
-std::string InputsKey(const FrictionArgs& a) {
-  return fmt::format("{}|{}|{}|{:.17g}|{:.17g}|{:.17g}|{}", fs::absolute(a.case_file).string(),
-                     a.preset, a.level.microphone, a.level.structure_settle_revolutions,
+// What the levels of a resumed search must have been computed with: the resolved case (its
+// friction aside, with the preset applied; the tire file's constants included), the microphone
+// and the revolutions. The measured level, the starts and the tolerance may change on resume.
+std::string InputsKey(const core::Case& c, const FrictionArgs& a) {
+  core::Case any_friction = c;
+  any_friction.operating.friction = 0.0;
+  return fmt::format("{:016x}|{}|{:.17g}|{:.17g}|{:.17g}|{}",
+                     std::hash<std::string>{}(core::ResolvedCaseText(any_friction)),
+                     a.level.microphone, a.level.structure_settle_revolutions,
                      a.level.settle_revolutions, a.level.revolutions, kVersion);
 }
 
@@ -158,7 +164,7 @@ int RunFriction(FrictionArgs a) {
   const fs::path out =
       a.out.empty() ? fs::path("results") / (c.name + "_friction") : fs::path(a.out);
   io::CreateOutputDirectory(out);
-  const std::string key = InputsKey(a);
+  const std::string key = InputsKey(c, a);
   std::map<double, Computed> computed;
   if (a.resume) {
     computed = ReadState(out, key);
@@ -289,7 +295,8 @@ Runner AddCalibrateFrictionSubcommand(CLI::App& calibrate) {
   cmd->add_option("--revolutions", a->level.revolutions,
                   "Revolutions recorded (default: the case's)");
   cmd->add_flag("--resume", a->resume,
-                "Reuse the levels an interrupted search computed in --out (same case and options)");
+                "Reuse the levels an interrupted search computed in --out (same case, preset, "
+                "microphone and revolutions; the measured level, starts and tolerance may differ)");
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", a->out, "Output folder (default: results/<case name>_friction/)");
   cmd->footer(
