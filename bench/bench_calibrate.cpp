@@ -2,8 +2,9 @@
 // budgets on 2 cores: ≤ 3 min on the quick mesh, ≤ 30 min on the standard mesh), with one
 // footprint evaluation (inflation and the three loads) on the same mesh as the baseline in the
 // same process. Argument 1: "quick" (default) or "standard"; argument 2: the method (default
-// ga+ipopt). Both meshes are graded to the patch (0.6) as `tpn calibrate stiffness` does; the
-// standard run's genetic search is on the quick mesh, shifted (stiffness_calibration.hpp).
+// ga+ipopt); further arguments "thicknesses" and "profile" add those parameters. Both meshes are
+// graded to the patch (0.6) as `tpn calibrate stiffness` does; the standard run's genetic search is
+// on the quick mesh, shifted (stiffness_calibration.hpp).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -23,7 +24,9 @@ int main(int argc, char** argv) {
   const std::string method_name = argc > 2 ? argv[2] : "ga+ipopt";
   const auto method = calibrate::ParseMethod(method_name);
   if (!method || (preset != "quick" && preset != "standard")) {
-    fmt::print(stderr, "usage: bench_calibrate [quick|standard] [ga|ceres|ipopt|ga+ipopt]\n");
+    fmt::print(stderr,
+               "usage: bench_calibrate [quick|standard] [ga|ceres|ipopt|ga+ipopt] [thicknesses] "
+               "[profile]\n");
     return 2;
   }
   const fs::path src(TPN_SOURCE_DIR);
@@ -38,6 +41,17 @@ int main(int argc, char** argv) {
 
   calibrate::StiffnessCalibrationOptions o;
   o.method = *method;
+  for (int i = 3; i < argc; ++i) {
+    const std::string extra = argv[i];
+    if (extra == "thicknesses") {
+      o.parameters.thicknesses = true;
+    } else if (extra == "profile") {
+      o.parameters.profile = true;
+    } else {
+      fmt::print(stderr, "unknown parameter set '{}': thicknesses or profile\n", extra);
+      return 2;
+    }
+  }
   if (preset == "standard") {
     core::MeshSpec quick = c.mesh;
     quick.preset = core::MeshPreset::kQuick;
@@ -58,8 +72,8 @@ int main(int argc, char** argv) {
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double budget_s = preset == "quick" ? 180.0 : 1800.0;
-  fmt::print("stiffness calibration, {} mesh (graded 0.6), {}, 8 constants, 3 loads\n", preset,
-             method_name);
+  fmt::print("stiffness calibration, {} mesh (graded 0.6), {}, {} constants, 3 loads\n", preset,
+             method_name, calibrate::StiffnessParameters(expected, o.parameters).size());
   fmt::print("  one footprint evaluation  {:8.2f} s   (baseline; worst error {:.1f} %)\n",
              baseline_s, 100.0 * e.Worst());
   fmt::print(
@@ -69,5 +83,21 @@ int main(int argc, char** argv) {
   fmt::print("  worst relative error {:.1f} % (at Table 3.1: {:.1f} %)\n", 100.0 * r.best.Worst(),
              100.0 * r.start.Worst());
   for (const auto& s : r.stop_reasons) fmt::print("  {}\n", s);
+  // The note's figures: every error, and the constants next to Table 3.1 (the start) and
+  // Table 3.3 (the thesis's calibration).
+  fmt::print("  errors (%):  load    length   width   √area\n");
+  for (std::size_t k = 0; k < r.measured.size(); ++k) {
+    const double* err = &r.best.residuals[3 * k];
+    fmt::print("             {:5.0f}  {:+7.1f} {:+7.1f} {:+7.1f}\n", r.measured[k].load_N,
+               100 * err[2], 100 * err[1], 100 * err[0]);
+  }
+  const auto table_3_3 = calibrate::StiffnessParameters(
+      core::LoadTireFile(src / "data/tires/piarc_smooth.toml"), o.parameters);
+  fmt::print("  constant                     Table 3.1   Table 3.3  calibrated\n");
+  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+    fmt::print("  {:<26} {:11.4g} {:11.4g} {:11.4g}\n", r.parameters[i].Name(),
+               r.parameters[i].FileValue(1.0), table_3_3[i].FileValue(1.0),
+               r.parameters[i].FileValue(r.best.x[i]));
+  }
   return 0;
 }

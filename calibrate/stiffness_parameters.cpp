@@ -42,6 +42,10 @@ double ValueIn(const core::TireSpec& tire, ShellGroup g, Constant c) {
                                      : tire.geometry.sidewall_thickness_m;
     case Constant::kDensity:
       return m.density_kg_m3;
+    case Constant::kCrownRadius:
+      return tire.geometry.crown_radius_m;
+    case Constant::kTreadWidth:
+      return tire.geometry.tread_width_m;
   }
   return 0.0;
 }
@@ -70,6 +74,10 @@ std::string StiffnessParameter::Name() const {
       return fmt::format("{}_thickness_mm", GroupName(group));
     case Constant::kDensity:
       return "density_kg_m3";
+    case Constant::kCrownRadius:
+      return "crown_radius_mm";
+    case Constant::kTreadWidth:
+      return "tread_width_mm";
   }
   return {};
 }
@@ -82,6 +90,8 @@ double StiffnessParameter::FileValue(double scaled) const {
     case Constant::kShear:
       return si * 1e-6;
     case Constant::kThickness:
+    case Constant::kCrownRadius:
+    case Constant::kTreadWidth:
       return si * 1e3;
     case Constant::kPoisson:
     case Constant::kDensity:
@@ -93,27 +103,32 @@ double StiffnessParameter::FileValue(double scaled) const {
 std::vector<StiffnessParameter> StiffnessParameters(const core::TireSpec& expected,
                                                     const ParameterChoice& choice) {
   assert(choice.bound_ratio > 0.0 && choice.bound_ratio < 1.0);
+  assert(choice.profile_bound_ratio > 0.0 && choice.profile_bound_ratio < 1.0);
   std::vector<StiffnessParameter> out;
-  auto add = [&](ShellGroup g, Constant c) {
+  auto add = [&](ShellGroup g, Constant c, double bound_ratio) {
     StiffnessParameter p;
     p.group = g;
     p.constant = c;
     p.expected = ValueIn(expected, g, c);
-    p.lower = 1.0 - choice.bound_ratio;
-    p.upper = 1.0 + choice.bound_ratio;
+    p.lower = 1.0 - bound_ratio;
+    p.upper = 1.0 + bound_ratio;
     out.push_back(p);
   };
   for (ShellGroup g : {ShellGroup::kTread, ShellGroup::kSidewall}) {
     for (Constant c :
          {Constant::kECircumferential, Constant::kECross, Constant::kShear, Constant::kPoisson}) {
-      add(g, c);
+      add(g, c, choice.bound_ratio);
     }
   }
   if (choice.thicknesses) {
-    add(ShellGroup::kTread, Constant::kThickness);
-    add(ShellGroup::kSidewall, Constant::kThickness);
+    add(ShellGroup::kTread, Constant::kThickness, choice.bound_ratio);
+    add(ShellGroup::kSidewall, Constant::kThickness, choice.bound_ratio);
   }
-  if (choice.density) add(ShellGroup::kTread, Constant::kDensity);
+  if (choice.density) add(ShellGroup::kTread, Constant::kDensity, choice.bound_ratio);
+  if (choice.profile) {
+    add(ShellGroup::kTread, Constant::kCrownRadius, choice.profile_bound_ratio);
+    add(ShellGroup::kTread, Constant::kTreadWidth, choice.profile_bound_ratio);
+  }
   return out;
 }
 
@@ -155,6 +170,12 @@ core::TireSpec WithParameters(core::TireSpec tire,
         break;
       case Constant::kDensity:
         tire.tread.density_kg_m3 = tire.sidewall.density_kg_m3 = tire.shoulder.density_kg_m3 = v;
+        break;
+      case Constant::kCrownRadius:
+        tire.geometry.crown_radius_m = v;
+        break;
+      case Constant::kTreadWidth:
+        tire.geometry.tread_width_m = v;
         break;
     }
   }

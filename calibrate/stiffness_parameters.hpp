@@ -1,6 +1,8 @@
 // The tire constants the footprint calibration fits (thesis §3.5): per shell group (tread,
 // sidewall) the equivalent single-layer E circumferential, E cross-section, G and ν (the eight of
-// Tables 3.1/3.3), and optionally the two thicknesses and the density. A candidate is a vector of
+// Tables 3.1/3.3), and optionally the two thicknesses, the density and the tread's profile (the
+// crown radius and the tread width: ASSUMPTIONS of data/tires/piarc_smooth.toml, whose
+// cross-section drawing the thesis text does not give). A candidate is a vector of
 // these constants, each scaled by its expected value (Table 3.1), so that every coordinate of the
 // search is of order one and the bounds read as in the thesis: ±90 % is [0.1, 1.9].
 //
@@ -16,7 +18,16 @@
 namespace tpn::calibrate {
 
 enum class ShellGroup { kTread, kSidewall };
-enum class Constant { kECircumferential, kECross, kShear, kPoisson, kThickness, kDensity };
+enum class Constant {
+  kECircumferential,
+  kECross,
+  kShear,
+  kPoisson,
+  kThickness,
+  kDensity,
+  kCrownRadius,  // geometry.crown_radius_mm (group: the tread)
+  kTreadWidth,   // geometry.tread_width_mm (group: the tread)
+};
 
 struct StiffnessParameter {
   ShellGroup group = ShellGroup::kTread;
@@ -26,7 +37,7 @@ struct StiffnessParameter {
   double upper = 1.9;
 
   // "tread.E_circumferential_MPa", … as the tire file's keys (materials.<group>.<key>, or
-  // geometry.<group>_thickness_mm).
+  // geometry.<group>_thickness_mm, geometry.crown_radius_mm, geometry.tread_width_mm).
   [[nodiscard]] std::string Name() const;
   // The value in the tire file's unit (MPa, mm, kg/m³ or none) for a scaled coordinate.
   [[nodiscard]] double FileValue(double scaled) const;
@@ -35,12 +46,18 @@ struct StiffnessParameter {
 struct ParameterChoice {
   bool thicknesses = false;  // tread and sidewall thickness
   bool density = false;      // one density for both groups (it moves no static footprint)
+  // The crown radius and the tread width. The patch's width at light loads and its saturation
+  // at heavy ones follow them more than any stiffness (README, calibrate stiffness).
+  bool profile = false;
   double bound_ratio = 0.9;  // bounds ±90 % of the expected value (§3.5), (0, 1)
+  // Bounds of the profile: ±50 % (±90 % would allow a tread wider than the section).
+  double profile_bound_ratio = 0.5;
 };
 
 // The parameters of `choice`, their expected values taken from `expected` (the tire whose
 // constants seed the search, e.g. data/tires/piarc_smooth_table_3_1.toml). Order: the tread's
-// E_circ, E_cross, G, ν, then the sidewall's, then thicknesses, then density.
+// E_circ, E_cross, G, ν, then the sidewall's, then thicknesses, then density, then the crown
+// radius and the tread width.
 std::vector<StiffnessParameter> StiffnessParameters(const core::TireSpec& expected,
                                                     const ParameterChoice& choice);
 
@@ -49,7 +66,7 @@ std::vector<double> ScaledValues(const std::vector<StiffnessParameter>& paramete
                                  const core::TireSpec& tire);
 
 // `tire` with the constants of scaled vector `x` (size = parameters): the tread group, the
-// sidewall and shoulder groups, the thicknesses or the densities.
+// sidewall and shoulder groups, the thicknesses, the densities or the profile.
 core::TireSpec WithParameters(core::TireSpec tire,
                               const std::vector<StiffnessParameter>& parameters,
                               const std::vector<double>& x);

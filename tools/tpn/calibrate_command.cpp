@@ -50,6 +50,7 @@ struct StiffnessArgs {
   int max_iterations = calibrate::RefineOptions{}.max_iterations;
   bool thicknesses = false;
   bool density = false;
+  bool profile = false;
   bool resume = false;
   bool sensitivity = true;
   int threads = 0;
@@ -60,10 +61,10 @@ const char* kStateFile = "ga_state.json";
 
 // What a resumed search must have been started with: the inputs that change its course.
 std::string InputsKey(const StiffnessArgs& a, const std::vector<calibrate::MeasuredFootprint>& m) {
-  std::string key = fmt::format("{}|{}|{}|{}|{}|{:g}|{}|{}|{}|{}|{}|{:g}|{}|{}|{}", a.case_file,
+  std::string key = fmt::format("{}|{}|{}|{}|{}|{:g}|{}|{}|{}|{}|{}|{:g}|{}|{}|{}|{}", a.case_file,
                                 a.expected, a.preset, a.search_preset, a.method, a.patch_grading,
                                 a.objective, a.seed, a.population, a.max_generations, a.window,
-                                a.fluctuation, a.thicknesses, a.density, kVersion);
+                                a.fluctuation, a.thicknesses, a.density, a.profile, kVersion);
   for (const auto& f : m) {
     key +=
         fmt::format("|{:.17g},{:.17g},{:.17g},{:.17g}", f.load_N, f.length_m, f.width_m, f.area_m2);
@@ -232,6 +233,7 @@ int RunStiffness(const StiffnessArgs& a) {
   }
   o.parameters.thicknesses = a.thicknesses;
   o.parameters.density = a.density;
+  o.parameters.profile = a.profile;
   o.genetic.seed = a.seed;
   o.genetic.population = a.population;
   o.genetic.max_generations = a.max_generations;
@@ -456,6 +458,9 @@ Runner AddCalibrateCommand(CLI::App& app) {
       ->capture_default_str();
   st->add_flag("--thicknesses", a->thicknesses, "Fit the tread and sidewall thicknesses too");
   st->add_flag("--density", a->density, "Fit the density too (no static footprint depends on it)");
+  st->add_flag("--profile", a->profile,
+               "Fit the crown radius and the tread width too (±50 %): geometry a tire file may "
+               "only assume");
   st->add_flag("--resume", a->resume,
                "Continue the genetic search from the last completed generation in --out");
   st->add_flag("!--no-sensitivity", a->sensitivity,

@@ -42,6 +42,28 @@ TEST(StiffnessParameters, TheEightConstantsOfSectionThreeFiveScaledByTableThreeO
   EXPECT_EQ(q[10].Name(), "density_kg_m3");
 }
 
+TEST(StiffnessParameters, TheProfileAddsTheCrownRadiusAndTheTreadWidthWithinHalfTheirValues) {
+  const core::TireSpec t = TableThreeOne();
+  ParameterChoice profile;
+  profile.profile = true;
+  const auto p = StiffnessParameters(t, profile);
+  ASSERT_EQ(p.size(), 10u);
+  EXPECT_EQ(p[8].Name(), "crown_radius_mm");
+  EXPECT_EQ(p[9].Name(), "tread_width_mm");
+  // data/tires/piarc_smooth.toml's ASSUMPTIONS, repeated by the Table 3.1 file: 160 and 120 mm.
+  EXPECT_DOUBLE_EQ(p[8].FileValue(1.0), 160.0);
+  EXPECT_DOUBLE_EQ(p[9].FileValue(1.0), 120.0);
+  EXPECT_DOUBLE_EQ(p[9].lower, 0.5);  // ±50 %: at most 180 mm, the section width
+  EXPECT_DOUBLE_EQ(p[9].upper, 1.5);
+  std::vector<double> x(p.size(), 1.0);
+  x[8] = 1.25;
+  x[9] = 0.875;
+  const core::TireSpec s = WithParameters(t, p, x);
+  EXPECT_DOUBLE_EQ(s.geometry.crown_radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(s.geometry.tread_width_m, 0.105);
+  EXPECT_EQ(s.geometry.outer_radius_m, t.geometry.outer_radius_m);
+}
+
 TEST(StiffnessParameters, ACandidateSetsTheTireAndTheShoulderFollowsTheSidewall) {
   const core::TireSpec t = TableThreeOne();
   ParameterChoice all;
