@@ -230,7 +230,8 @@ int RunFriction(FrictionArgs a) {
                       {"evaluations", s.evaluations},
                       {"stop", s.stop_reason}});
   j["starts"] = std::move(starts);
-  j["runs"] = r.evaluations.size();
+  j["evaluations"] = r.evaluations.size();  // with those a resumed search took from its state
+  j["runs"] = runs;                         // coupled runs by this process
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
   fs::remove(out / kStateFile);  // complete: nothing to resume
 
@@ -239,9 +240,9 @@ int RunFriction(FrictionArgs a) {
     fmt::print("  {:5g} | {:7.4f} | {:13.2f} | {:+8.2f} | {:11} | {}\n", s.start, s.best.friction,
                s.best.level_dB, s.best.gap_dB, s.evaluations, s.stop_reason);
   fmt::print(
-      "\n{} coupled runs; wrote {}/friction_calibration.csv, summary.json, "
+      "\n{} evaluations ({} coupled runs now); wrote {}/friction_calibration.csv, summary.json, "
       "friction_calibration.svg\n",
-      r.evaluations.size(), out.string());
+      r.evaluations.size(), runs, out.string());
   if (!r.matched) {
     fmt::print(
         "no friction in [{:g}, {:g}] matches {:.1f} dB(A) within {:g} dB: the closest is μ = "
@@ -251,7 +252,7 @@ int RunFriction(FrictionArgs a) {
     return 1;
   }
   if (r.matched_upper > r.matched_lower)
-    fmt::print("the evaluated frictions from {:.4f} to {:.4f} all match within {:g} dB\n",
+    fmt::print("the evaluated frictions that match within {2:g} dB span {0:.4f} to {1:.4f}\n",
                r.matched_lower, r.matched_upper, a.search.tolerance_dB);
   fmt::print("effective friction: μ = {:.4f} ({:.2f} dB(A), {:+.2f} dB from the measured)\n",
              r.best.friction, r.best.level_dB, r.best.gap_dB);

@@ -1206,7 +1206,8 @@ TEST(TpnCli, CalibrateFrictionKilledAfterARunResumesWithoutRepeatingItAndReports
       << r.out;
   const nlohmann::json j = ReadJson(killed / "summary.json");
   EXPECT_FALSE(j["matched"].get<bool>());
-  EXPECT_EQ(j["runs"].get<int>(), 2);
+  EXPECT_EQ(j["evaluations"].get<int>(), 2);
+  EXPECT_EQ(j["runs"].get<int>(), 1);  // the other was the killed process's
   ASSERT_EQ(j["starts"].size(), 1U);
   EXPECT_EQ(j["starts"][0]["stop"].get<std::string>(), "2 evaluations, the limit");
   // The level is the quick case's CPX rear level without the tones: ≈ 86 dB(A) (86.4 at 0.7).
