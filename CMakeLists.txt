@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(tpn VERSION 0.1.0 DESCRIPTION "Tire-pavement noise simulator" LANGUAGES CXX)
 
-option(TPN_WITH_MPI "Build MPI distribution of study cases (studies module)" OFF)
+option(TPN_WITH_MPI "MPI distribution of study cases (`mpirun -n N tpn study`; OpenMPI)" ON)
 option(TPN_BUILD_TESTS "Build the GoogleTest suites under tests/" ON)
 option(TPN_BUILD_BENCH "Build the benchmarks under bench/" ON)
 # Debian 12's libceres needs libspqr (GPL-2+) and libcholmod with its GPL Supernodal module; tpn is
@@ -26,6 +26,7 @@ include(TpnTargets)
 
 add_subdirectory(engine)
 add_subdirectory(calibrate)
+add_subdirectory(studies)
 add_subdirectory(tools)
 
 if(TPN_BUILD_TESTS)

@@ -21,6 +21,7 @@ Runner AddRunCommand(CLI::App& app);
 Runner AddReportCommand(CLI::App& app);
 Runner AddVerifyCommand(CLI::App& app);
 Runner AddCalibrateCommand(CLI::App& app);
+Runner AddStudyCommand(CLI::App& app);
 // `calibrate friction`, registered under the calibrate command (calibrate_friction.cpp).
 Runner AddCalibrateFrictionSubcommand(CLI::App& calibrate);
 

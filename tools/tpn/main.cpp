@@ -27,8 +27,9 @@ int RunTpn(int argc, char** argv) {
       "`report` (remake report.html from a run's results folder) and `verify` (the structure,\n"
       "contact, acoustics and coupling suites against published and analytic references, and\n"
       "verification_report.html), `calibrate stiffness` (the tire's stiffness fitted to\n"
-      "measured footprints) and `calibrate friction` (the effective friction fitted to a\n"
-      "measured level). `tpn COMMAND --help` describes each."};
+      "measured footprints), `calibrate friction` (the effective friction fitted to a\n"
+      "measured level), and `study` (sweeps of whole analyses over operating conditions, with the\n"
+      "thesis's regressions and study_report.html). `tpn COMMAND --help` describes each."};
   app.set_version_flag("--version", fmt::format("tpn {}", tpn::kVersion));
   app.require_subcommand(1);
   std::map<CLI::App*, tpn::cli::Runner> runners;
@@ -48,6 +49,7 @@ int RunTpn(int argc, char** argv) {
   add(tpn::cli::AddReportCommand);
   add(tpn::cli::AddVerifyCommand);
   add(tpn::cli::AddCalibrateCommand);
+  add(tpn::cli::AddStudyCommand);
 
   try {
     app.parse(argc, argv);

@@ -5,7 +5,13 @@ tpn_add_gtest(NAME unit_tools
   DEPS tpn::record_synth tpn::acoustics tpn::io tpn::core
   LABELS unit)
 
-# The `tpn` command line end to end (runs the built executable).
-tpn_add_gtest(NAME unit_tpn_cli SOURCES tpn_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS unit)
-target_compile_definitions(unit_tpn_cli PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
-add_dependencies(unit_tpn_cli tpn)
+# The `tpn` command line end to end (runs the built executable); `tpn study` apart, with mpirun.
+tpn_add_gtest(NAME unit_tpn_cli SOURCES tpn_cli_test.cpp cli_harness.cpp
+              DEPS nlohmann_json::nlohmann_json LABELS unit)
+tpn_add_gtest(NAME unit_tpn_study_cli SOURCES tpn_study_cli_test.cpp cli_harness.cpp
+              DEPS nlohmann_json::nlohmann_json LABELS unit)
+foreach(suite unit_tpn_cli unit_tpn_study_cli)
+  target_compile_definitions(${suite} PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>"
+                                              TPN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(${suite} tpn)
+endforeach()

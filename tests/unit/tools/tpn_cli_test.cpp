@@ -18,59 +18,18 @@
 #include <utility>
 #include <vector>
 
+#include "cli_harness.hpp"
+
 namespace {
 
+using tpn::test::CommandResult;
+using tpn::test::ReadFile;
+using tpn::test::RunUntilFileAppears;
+using tpn::test::Scratch;
+using tpn::test::Source;
+using tpn::test::Tpn;
+
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-// Runs `tpn ARGS` in `cwd`, capturing stdout and stderr.
-CommandResult Tpn(const std::string& args, const fs::path& cwd = fs::temp_directory_path()) {
-  // One stderr file per process and call: ctest runs tests in parallel processes.
-  static int calls = 0;
-  const fs::path err_file =
-      fs::temp_directory_path() /
-      ("tpn_cli_test_stderr_" + std::to_string(getpid()) + "_" + std::to_string(++calls));
-  const std::string command = "cd '" + cwd.string() + "' && '" + TPN_EXECUTABLE + "' " + args +
-                              " 2>'" + err_file.string() + "'";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  run.err = ss.str();
-  fs::remove(err_file);
-  return run;
-}
-
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : dir_(fs::temp_directory_path() / ("tpn_cli_" + name)) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() { fs::remove_all(dir_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  [[nodiscard]] const fs::path& dir() const { return dir_; }
-  fs::path Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
- private:
-  fs::path dir_;
-};
 
 // A 1 kHz tone of `rms_Pa`, 1 s at 48 kHz, as a record CSV.
 std::string ToneCsv(double rms_Pa) {
@@ -83,10 +42,6 @@ std::string ToneCsv(double rms_Pa) {
             "\n";
   }
   return text;
-}
-
-std::string Source(const std::string& relative) {
-  return (fs::path(TPN_SOURCE_DIR) / relative).string();
 }
 
 TEST(TpnCli, HelpListsTheCommands) {
@@ -384,25 +339,6 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
   return levels;
 }
 
-// Runs the shell `command` and kills it (SIGKILL) as soon as `file` exists; returns its wait
-// status (WIFSIGNALED if it was killed, WIFEXITED if it ended first).
-int RunUntilFileAppears(const std::string& command, const fs::path& file) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int raw = 0;
-  if (pid < 0) return raw;
-  while (!fs::exists(file)) {
-    if (waitpid(pid, &raw, WNOHANG) == pid) return raw;
-    usleep(2000);
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &raw, 0);
-  return raw;
-}
-
 TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   // The test: the quick case rolled 0.5 revolution by the structure alone, then 0.25 +
   // 0.05 with the air (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and
@@ -466,13 +402,6 @@ TEST(TpnCli, ResumeRefusesAMissingCheckpointAndRunOptionsWithExitTwo) {
   EXPECT_NE(negative.err.find("--checkpoint-every"), std::string::npos) << negative.err;
   EXPECT_FALSE(fs::exists(s.dir() / "out"));
   EXPECT_EQ(fs::directory_iterator(s.dir() / "empty")->path().filename(), "checkpoint.tpnck");
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The page itself is checked in a real browser (tests/browser); here: the command, its messages,

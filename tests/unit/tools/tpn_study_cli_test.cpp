@@ -1,0 +1,143 @@
+// `tpn study` end to end on footprint studies (≈ 1 s a case on the quick preset): the serial
+// run, the same study under `mpirun -n 2`, a study killed and run again, a failing case, and
+// bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tpn::test::CommandResult;
+using tpn::test::ReadFile;
+using tpn::test::RunUntilFileAppears;
+using tpn::test::Scratch;
+using tpn::test::Shell;
+using tpn::test::Source;
+using tpn::test::Tpn;
+
+// Four footprints of the quick tire: 2 loads × 2 inflation pressures; `extra_load` adds a load.
+std::string FootprintStudy(const std::string& loads = "[2000.0, 3000.0]") {
+  return "[study]\nname = \"fp\"\nbase_case = \"" + Source("data/cases/quick_70kmh.toml") +
+         "\"\nanalysis = \"footprint\"\npreset = \"quick\"\n"
+         "[[designs]]\n[[designs.factors]]\nkey = \"operating.load_N\"\nvalues = " +
+         loads +
+         "\n[[designs.factors]]\nkey = \"tire.inflation_kPa\"\nvalues = [190.0, 250.0]\n"
+         "[[analyses]]\ntype = \"pivot\"\nmetric = \"footprints.0.area_mm2\"\n"
+         "rows = \"operating.load_N\"\ncolumns = \"tire.inflation_kPa\"\n";
+}
+
+// What must be equal between two runs of one study: its tables and summary.
+std::string Tables(const fs::path& out) {
+  return ReadFile(out / "results.csv") + ReadFile(out / "pivot.csv") +
+         ReadFile(out / "study_summary.json");
+}
+
+TEST(TpnStudyCli, UnderMpirunTwoRanksShareTheCasesAndGiveTheSerialResults) {
+  Scratch s("study_mpi");
+  s.Write("fp.toml", FootprintStudy());
+  const CommandResult serial = Tpn("study fp.toml --out serial", s.dir());
+  ASSERT_EQ(serial.status, 0) << serial.out << serial.err;
+  EXPECT_NE(serial.out.find("4 cases: 4 ok, 0 failed"), std::string::npos) << serial.out;
+  // As root in CI, OpenMPI needs --allow-run-as-root; 2 slots on any machine: --oversubscribe.
+  std::string command = "'";
+  command += TPN_MPIEXEC;
+  command += "' --allow-run-as-root --oversubscribe -n 2 '";
+  command += TPN_EXECUTABLE;
+  command += "' study fp.toml --out mpi";
+  const CommandResult mpi = Shell(command, s.dir());
+  ASSERT_EQ(mpi.status, 0) << mpi.out << mpi.err;
+  EXPECT_NE(mpi.out.find("[rank 1] 2 cases (rank 1 of 2)"), std::string::npos) << mpi.out;
+  EXPECT_NE(mpi.out.find("[rank 0] 2 cases (rank 0 of 2)"), std::string::npos) << mpi.out;
+  EXPECT_EQ(Tables(s.dir() / "mpi"), Tables(s.dir() / "serial"));
+  const auto summary = nlohmann::json::parse(ReadFile(s.dir() / "serial/study_summary.json"));
+  EXPECT_EQ(summary["cases"]["ok"], 4);
+  EXPECT_TRUE(fs::exists(s.dir() / "serial/study_report.html"));
+  EXPECT_TRUE(fs::exists(s.dir() / "serial/cases/c004/log.txt"));
+}
+
+TEST(TpnStudyCli, KilledAndRunAgainItRunsOnlyTheCasesLeftAndGivesTheSameTables) {
+  Scratch s("study_kill");
+  s.Write("fp.toml", FootprintStudy());
+  const CommandResult whole = Tpn("study fp.toml --out whole", s.dir());
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  // Killed (SIGKILL) as soon as the second case's result is on disk.
+  const int raw = RunUntilFileAppears(
+      "cd '" + s.dir().string() + "' && exec '" + TPN_EXECUTABLE + "' study fp.toml --out killed",
+      s.dir() / "killed/cases/c002/status.json");
+  ASSERT_TRUE(WIFSIGNALED(raw)) << "the study ended before it was killed";
+  const CommandResult again = Tpn("study fp.toml --out killed", s.dir());
+  ASSERT_EQ(again.status, 0) << again.out << again.err;
+  // At least the two finished cases are kept; at most the two others run (a third may have
+  // finished between the status file appearing and the kill).
+  EXPECT_TRUE(again.out.find("2 done before, 2 to run") != std::string::npos ||
+              again.out.find("3 done before, 1 to run") != std::string::npos)
+      << again.out;
+  EXPECT_EQ(Tables(s.dir() / "killed"), Tables(s.dir() / "whole"));
+  // Run once more: nothing left to run.
+  const CommandResult third = Tpn("study fp.toml --out killed", s.dir());
+  EXPECT_NE(third.out.find("4 done before, 0 to run"), std::string::npos) << third.out;
+}
+
+TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
+  Scratch s("study_fail");
+  // 12 000 N at 190 kPa on the quick mesh ends in the shell's "rotated by more than 90°"
+  // (exit 3); at 250 kPa it converges.
+  s.Write("fp.toml", FootprintStudy("[2000.0, 12000.0]"));
+  const CommandResult r = Tpn("study fp.toml --out out", s.dir());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("3 ok, 1 failed"), std::string::npos) << r.out;
+  const std::string failures = ReadFile(s.dir() / "out/failures.csv");
+  EXPECT_NE(failures.find("c003"), std::string::npos) << failures;
+  EXPECT_NE(failures.find("numerical trouble (exit 3)"), std::string::npos) << failures;
+  EXPECT_NE(failures.find("rotated by more than 90"), std::string::npos) << failures;
+  EXPECT_NE(ReadFile(s.dir() / "out/results.csv").find("c002,2000,250,true"), std::string::npos);
+  // Run again: the failures are the cases' results, reported without running them again.
+  const CommandResult again = Tpn("study fp.toml --out out", s.dir());
+  EXPECT_NE(again.out.find("4 done before, 0 to run"), std::string::npos) << again.out;
+  EXPECT_EQ(again.status, 1);
+}
+
+TEST(TpnStudyCli, BadInputExitsTwoWithOneMessageAndWritesNothing) {
+  Scratch s("study_bad");
+  struct Bad {
+    std::string study, option, expected;
+  };
+  const Bad bad[] = {
+      {FootprintStudy() + "colour = 1\n", "", "unknown key"},
+      {FootprintStudy("[2000.0, 90000.0]"), "", "operating.load_N"},
+      {FootprintStudy("[2000.0, \"heavy\"]"), "", "c003"},
+      {FootprintStudy(), "--jobs 0", "--jobs"},
+      {FootprintStudy(), "--preset coarse", "--preset"},
+  };
+  for (const Bad& b : bad) {
+    s.Write("bad.toml", b.study);
+    const CommandResult r = Tpn("study bad.toml --out out " + b.option, s.dir());
+    EXPECT_EQ(r.status, 2) << b.expected << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find(b.expected), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("tpn: error:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(s.dir() / "out")) << b.expected;
+  }
+  const CommandResult missing = Tpn("study none.toml --out out", s.dir());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("none.toml"), std::string::npos) << missing.err;
+}
+
+TEST(TpnStudyCli, DryRunListsTheCasesAndHelpNamesTheOptions) {
+  Scratch s("study_dry");
+  s.Write("fp.toml", FootprintStudy());
+  const CommandResult r = Tpn("study fp.toml --dry-run --out out", s.dir());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("c004 load_N = 3000, inflation_kPa = 250"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(s.dir() / "out"));
+  const CommandResult help = Tpn("study --help");
+  for (const char* option : {"--jobs", "--preset", "--out", "--retry-failed", "mpirun"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+}
+
+}  // namespace
