@@ -67,3 +67,11 @@ target_compile_definitions(bench_run PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_executable(bench_calibrate bench_calibrate.cpp)
 target_link_libraries(bench_calibrate PRIVATE tpn::calibrate tpn::core fmt::fmt tpn_build_flags)
 target_compile_definitions(bench_calibrate PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-run timers of the studies (issue 8 budgets: the runner ≤ 1 s per case; the Ch 7 speed ×
+# load study ≤ 15 min on the quick preset); `bench_study overhead|speed_load`.
+add_executable(bench_study bench_study.cpp)
+target_link_libraries(bench_study PRIVATE tpn::studies tpn::core fmt::fmt tpn_build_flags)
+target_compile_definitions(bench_study PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
+add_dependencies(bench_study tpn)

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "io/csv_writer.hpp"
 #include "studies/analysis_detail.hpp"
@@ -76,6 +77,10 @@ AnalysisOutput RunPivot(const AnalysisSpec& spec, const std::vector<CaseResult>&
   out.figures_of_merit["cells"] = filled;
   out.lines.push_back(fmt::format("{}: {} rows ({}) × {} columns ({}), {} cells filled",
                                   spec.metric, cells.size(), rn, columns.size(), cn, filled));
+  // The table itself on the terminal, as in pivot.md.
+  std::istringstream table(MarkdownTable(header, rows));
+  for (std::string line; std::getline(table, line);)
+    if (!line.empty()) out.lines.push_back(line);
 
   io::LineChart chart;
   chart.title = fmt::format("{} against {}", spec.metric, cn);

@@ -75,15 +75,22 @@ std::string CaseText(const StudySpec& spec, const toml::table& base, const std::
   return out.str();
 }
 
-// The resolved case without its comment lines (which name the file it was read from).
-// Its name and description are the study's labels, not inputs: left out too.
+// The resolved case without its comments: the comment lines name the file it was read from, and
+// a value's trailing comment says whether it was given or is the default, which does not change
+// the case. Its name and description are the study's labels, not inputs: left out too.
 std::string HashedText(core::Case c) {
   c.name.clear();
   c.description.clear();
   std::istringstream in(core::ResolvedCaseText(c));
   std::string kept, line;
-  while (std::getline(in, line))
-    if (!line.starts_with("#")) kept += line + "\n";
+  while (std::getline(in, line)) {
+    if (line.starts_with("#")) continue;
+    // "key = value   # unit, given": the comment starts at the last '#' with no quote after it.
+    if (const auto hash = line.rfind('#');
+        hash != std::string::npos && line.find('"', hash) == std::string::npos)
+      line.erase(line.find_last_not_of(' ', hash == 0 ? 0 : hash - 1) + 1);
+    kept += line + "\n";
+  }
   return kept;
 }
 
@@ -156,8 +163,13 @@ StudyPlan MakePlan(const StudySpec& spec, std::string_view tpn_version) {
         for (const auto& kv : pc.factors) {
           bool has = false;
           for (const auto& o : other.factors) has = has || o.first == kv.first;
-          if (!has) other.factors.push_back(kv);
+          if (!has) {
+            other.factors.push_back(kv);
+            other.label +=
+                ", " + kv.first.substr(kv.first.find('.') + 1) + " = " + kv.second.Label();
+          }
         }
+        other.case_toml = CaseText(spec, base, other.id, other.factors, other.label);
         merged = true;
       }
     if (merged) continue;

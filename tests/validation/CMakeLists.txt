@@ -33,3 +33,15 @@ tpn_add_gtest(NAME validation_noise
     noise_test.cpp
   DEPS tpn::fsi tpn::acoustics tpn::core fmt::fmt
   LABELS validation)
+
+# The Ch 6–7 trends from one `tpn study` on the quick preset (width, load, cornering, radius;
+# ≈ 2.5 min: five coupled runs).
+tpn_add_gtest(NAME validation_study_trends
+  SOURCES
+    study_trends_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/unit/tools/cli_harness.cpp
+  DEPS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS validation)
+target_include_directories(validation_study_trends PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/tools)
+target_compile_definitions(validation_study_trends PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
+add_dependencies(validation_study_trends tpn)
