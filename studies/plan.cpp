@@ -19,7 +19,8 @@ namespace {
 // Writes `value` at `key` ("section.key") of the case document, as the case file's own text.
 void Assign(toml::table& root, const std::string& key, const CaseValue& value) {
   const auto dot = key.find('.');
-  const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+  const std::string section = key.substr(0, dot);
+  const std::string name = key.substr(dot + 1);
   if (!root.contains(section)) root.insert(section, toml::table{});
   toml::table* t = root[section].as_table();
   if (!t) {
@@ -82,7 +83,8 @@ std::string HashedText(core::Case c) {
   c.name.clear();
   c.description.clear();
   std::istringstream in(core::ResolvedCaseText(c));
-  std::string kept, line;
+  std::string kept;
+  std::string line;
   while (std::getline(in, line)) {
     if (line.starts_with("#")) continue;
     // "key = value   # unit, given": the comment starts at the last '#' with no quote after it.
@@ -97,10 +99,10 @@ std::string HashedText(core::Case c) {
 }  // namespace
 
 std::string Fnv1aHex(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = 14695981039346656037ULL;
   for (const unsigned char ch : text) {
     h ^= ch;
-    h *= 1099511628211ull;
+    h *= 1099511628211ULL;
   }
   return fmt::format("{:016x}", h);
 }

@@ -1,7 +1,8 @@
 #include "studies/process_group.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
-#include <initializer_list>
 
 #ifdef TPN_WITH_MPI
 #include <mpi.h>
@@ -11,9 +12,9 @@ namespace tpn::studies {
 namespace {
 
 bool UnderLauncher() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-    if (std::getenv(name) != nullptr) return true;
-  return false;
+  const std::array<const char*, 3> launcher = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"};
+  return std::any_of(launcher.begin(), launcher.end(),
+                     [](const char* name) { return std::getenv(name) != nullptr; });
 }
 
 }  // namespace

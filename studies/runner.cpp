@@ -65,7 +65,8 @@ std::vector<SpectrumBand> ReadSpectrum(const std::filesystem::path& file,
   std::vector<SpectrumBand> bands;
   if (!std::filesystem::is_regular_file(file)) return bands;
   const io::CsvTable t = io::ReadCsvTable(file, "spectra.csv as `tpn run` writes it");
-  const std::size_t mic = t.Column("microphone"), band = t.Column("band_Hz");
+  const std::size_t mic = t.Column("microphone");
+  const std::size_t band = t.Column("band_Hz");
   const std::size_t level = t.HasColumn("level_dBA_without_tones")
                                 ? t.Column("level_dBA_without_tones")
                                 : t.Column("level_dBA");
@@ -146,8 +147,10 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             const PlannedCase& c = *todo[k];
             const std::filesystem::path folder = CaseFolder(out, c);
-            std::error_code ignored;  // a stale status must not outlive the case it described
-            std::filesystem::remove(folder / kStatusFileName, ignored);
+            // The folder is the study's own: what an earlier attempt or other inputs left there
+            // (a status, a spectra.csv another analysis wrote) must not be read as this case's.
+            std::error_code ignored;
+            std::filesystem::remove_all(folder, ignored);
             io::CreateOutputDirectory(folder);
             io::WriteFileAtomically(folder / "case.toml", c.case_toml);
             {

@@ -47,16 +47,17 @@ class StudyReader {
     }
   }
 
-  std::string Text(const toml::table& t, const std::string& section, const std::string& key,
-                   std::string fallback) const {
+  [[nodiscard]] std::string Text(const toml::table& t, const std::string& section,
+                                 const std::string& key, std::string fallback) const {
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     if (const auto* s = node->as_string()) return s->get();
     Fail(node, section + "." + key, ValueText(*node), "wrong type", "a string");
   }
 
-  std::int64_t Integer(const toml::table& t, const std::string& section, const std::string& key,
-                       std::int64_t fallback, std::int64_t lo, std::int64_t hi) const {
+  [[nodiscard]] std::int64_t Integer(const toml::table& t, const std::string& section,
+                                     const std::string& key, std::int64_t fallback, std::int64_t lo,
+                                     std::int64_t hi) const {
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     const auto* i = node->as_integer();
@@ -68,7 +69,7 @@ class StudyReader {
   }
 
   // A case value as written: integer, real, text or boolean.
-  CaseValue Value(const toml::node& node, const std::string& key) const {
+  [[nodiscard]] CaseValue Value(const toml::node& node, const std::string& key) const {
     CaseValue v;
     if (const auto* i = node.as_integer()) {
       v.kind = CaseValue::Kind::kInteger;
@@ -102,7 +103,8 @@ class StudyReader {
            "a key of [tire], [operating], [pavement], [air], [mesh], [run] or [output]");
   }
 
-  Factor ReadFactor(const toml::table& t, const std::string& section, DesignType type) const {
+  [[nodiscard]] Factor ReadFactor(const toml::table& t, const std::string& section,
+                                  DesignType type) const {
     CheckKeys(t, section, {"key", "values", "range", "log_range", "steps"});
     Factor f;
     const toml::node* key_node = t.get("key");
@@ -155,7 +157,7 @@ class StudyReader {
     return f;
   }
 
-  Design ReadDesign(const toml::table& t, const std::string& section) const {
+  [[nodiscard]] Design ReadDesign(const toml::table& t, const std::string& section) const {
     CheckKeys(t, section, {"type", "samples", "seed", "factors"});
     Design d;
     const std::string type = Text(t, section, "type", "full_factorial");

@@ -2,12 +2,12 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -19,7 +19,8 @@ namespace {
 
 std::string LastTpnLine(const std::filesystem::path& log_file) {
   std::ifstream in(log_file);
-  std::string line, last;
+  std::string line;
+  std::string last;
   while (std::getline(in, line))
     if (line.starts_with("tpn: ")) last = line.substr(5);
   return last;
@@ -36,6 +37,7 @@ ChildOutcome RunSelf(const std::vector<std::string>& arguments,
   std::vector<std::string> args{exe};
   args.insert(args.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::vector<std::string> env;
@@ -45,6 +47,7 @@ ChildOutcome RunSelf(const std::vector<std::string>& arguments,
     env.emplace_back(v);
   }
   std::vector<char*> envp;
+  envp.reserve(env.size() + 1);
   for (std::string& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
   const std::string log = log_file.string();

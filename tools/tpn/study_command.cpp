@@ -4,7 +4,6 @@
 // then results.csv, the analyses' tables, study_summary.json and study_report.html. A killed
 // study run again with the same folder reruns only the cases without a result for their inputs.
 #include <fmt/format.h>
-#include <signal.h>
 
 #include <chrono>
 #include <cstdio>
@@ -44,8 +43,6 @@ studies::CaseRunner ChildRunner(const studies::StudySpec& spec, int threads) {
     if (spec.preset != "case") args.insert(args.end(), {"--preset", spec.preset});
     if (spec.analysis == studies::CaseAnalysis::kRun)
       args.insert(args.end(), {"--threads", std::to_string(threads)});
-    std::error_code ignored;  // a log of an earlier, killed attempt is not this one's
-    std::filesystem::remove(folder / "log.txt", ignored);
     const ChildOutcome outcome = RunSelf(args, folder / "log.txt");
     if (outcome.exit_status == 0) return;
     const char* kind = outcome.exit_status == 2    ? "bad input"
@@ -89,7 +86,7 @@ int RunStudyCommand(const StudyArgs& args) {
                           ? std::to_string(args.jobs)
                           : fmt::format("{:g}", args.progress_interval_s),
                       "out of range", why);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   if (args.threads < 0 || args.threads > 1024)
     throw OptionError("--threads", std::to_string(args.threads), "out of range",
                       "0 (the cores shared among the jobs) to 1024");
@@ -118,7 +115,8 @@ int RunStudyCommand(const StudyArgs& args) {
                         [&](const std::string& line) { Say(group, line); });
   // Every rank's cases are on disk before one process reads them all back.
   group.Barrier();
-  const double ran = group.Sum(run.ran), cases_s = group.Sum(run.cases_s);
+  const double ran = group.Sum(run.ran);
+  const double cases_s = group.Sum(run.cases_s);
   if (group.rank() != 0) return 0;
 
   const double wall_s =
