@@ -60,6 +60,29 @@ void Flatten(const nlohmann::json& j, const std::string& path, std::map<std::str
   }
 }
 
+// The last non-blank line of a case's log (its own progress line), trimmed; empty if none.
+std::string LastLogLine(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(text.data(), tail);
+  const auto end = text.find_last_not_of(" \t\r\n");
+  if (end == std::string::npos) return "";
+  const auto start = text.find_last_of('\n', end);
+  const auto first = text.find_first_not_of(" \t", start == std::string::npos ? 0 : start + 1);
+  std::string line = text.substr(first, end + 1 - first);
+  if (line.size() > 160) {  // cut at a character boundary: the logs hold UTF-8 (μ, ×, …)
+    std::size_t cut = 157;
+    while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0U) == 0x80U) --cut;
+    line = line.substr(0, cut) + "...";
+  }
+  return line;
+}
+
 std::vector<SpectrumBand> ReadSpectrum(const std::filesystem::path& file,
                                        const std::string& microphone) {
   std::vector<SpectrumBand> bands;
@@ -130,11 +153,12 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
     std::unique_lock<std::mutex> l(lock);
     while (!wake.wait_for(l, std::chrono::duration<double>(options.progress_interval_s),
                           [&] { return finished; })) {
-      if (running.empty()) continue;
-      std::string names;
-      for (const auto& [id, since] : running)
-        names += fmt::format("{}{} ({})", names.empty() ? "" : ", ", id, Duration(Seconds(since)));
-      say("  running: " + names);
+      // One line per running case: its time so far and the last line of its log.
+      for (const auto& [id, since] : running) {
+        const std::string last = LastLogLine(out / "cases" / id / "log.txt");
+        say(fmt::format("  running: {} ({}){}{}", id, Duration(Seconds(since)),
+                        last.empty() ? "" : ": ", last));
+      }
     }
   });
 

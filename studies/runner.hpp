@@ -33,7 +33,7 @@ struct RunnerOptions {
   // A failed case whose inputs did not change is reported again without running, unless this is
   // set (a failure is the case's result, as deterministic as a level).
   bool retry_failed = false;
-  double progress_interval_s = 10;  // a line naming the running cases at least this often
+  double progress_interval_s = 10;  // a line per running case at least this often
 
   bool IsValid(std::string* why) const;
 };
@@ -57,9 +57,10 @@ struct RunSummary {
 };
 
 // Runs this process's share of the plan's cases in OUT (created if missing). `say` gets the
-// progress lines: one per finished case (done/total, failures, ETA) and, while cases run, a
-// line naming them every progress_interval_s. Thread-safe calls to `runner` only from the
-// arena's threads; `say` is called under a lock.
+// progress lines: one per finished case (done/total, failures, ETA) and, every
+// progress_interval_s, one per running case with its time so far and the last line of its
+// log.txt (the case's own progress). Calls `runner` from the arena's threads; `say` is called
+// under a lock.
 RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
                     const CaseRunner& runner, const RunnerOptions& options,
                     const std::function<void(const std::string&)>& say);
