@@ -97,13 +97,14 @@ int RunStudyCommand(const StudyArgs& args) {
                                         ? std::filesystem::path("results") / "studies" / spec.name
                                         : std::filesystem::path(args.out);
   if (group.rank() == 0)
-    fmt::print(
-        "{}: study {} — {} cases of `tpn {}` on the {} preset{}, {} at a time{}\n", args.study_file,
-        spec.name, plan.cases.size(), CaseAnalysisName(spec.analysis), spec.preset,
-        spec.analysis == studies::CaseAnalysis::kRun ? fmt::format(" ({} threads each)", threads)
-                                                     : "",
-        args.jobs,
-        group.distributed() ? fmt::format(" in each of {} MPI ranks", group.size()) : "");
+    fmt::print("{}: study {} — {} cases of `tpn {}` on the {} preset{}, {} at a time{}\n",
+               args.study_file, spec.name, plan.cases.size(), CaseAnalysisName(spec.analysis),
+               spec.preset,
+               spec.analysis == studies::CaseAnalysis::kRun
+                   ? fmt::format(" ({} thread{} each)", threads, threads == 1 ? "" : "s")
+                   : "",
+               args.jobs,
+               group.distributed() ? fmt::format(" in each of {} MPI ranks", group.size()) : "");
   if (args.dry_run) {
     if (group.rank() == 0)
       for (const studies::PlannedCase& c : plan.cases)
