@@ -43,6 +43,23 @@ std::vector<double> Transformed(const std::vector<double>& x, double (*f)(double
   return out;
 }
 
+// Σ(x − x̄)², Σ(x − x̄)(y − ȳ), Σ(y − ȳ)² and the means: centred, for accuracy.
+struct CentredSums {
+  double mx = 0, my = 0, sxx = 0, sxy = 0, syy = 0;
+};
+
+CentredSums Centred(const std::vector<double>& x, const std::vector<double>& y) {
+  CentredSums c;
+  c.mx = Mean(x);
+  c.my = Mean(y);
+  for (size_t k = 0; k < x.size(); ++k) {
+    c.sxx += (x[k] - c.mx) * (x[k] - c.mx);
+    c.sxy += (x[k] - c.mx) * (y[k] - c.my);
+    c.syy += (y[k] - c.my) * (y[k] - c.my);
+  }
+  return c;
+}
+
 }  // namespace
 
 LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y) {
@@ -51,38 +68,26 @@ LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y) {
     throw std::invalid_argument(
         fmt::format("FitLine: {} points with fewer than 2 distinct x values", x.size()));
   }
-  const double mx = Mean(x), my = Mean(y);
-  double sxx = 0, sxy = 0, syy = 0;
-  for (size_t k = 0; k < x.size(); ++k) {
-    sxx += (x[k] - mx) * (x[k] - mx);
-    sxy += (x[k] - mx) * (y[k] - my);
-    syy += (y[k] - my) * (y[k] - my);
-  }
+  const CentredSums c = Centred(x, y);
   LineFit fit;
-  fit.slope = sxy / sxx;
-  fit.intercept = my - fit.slope * mx;
+  fit.slope = c.sxy / c.sxx;
+  fit.intercept = c.my - fit.slope * c.mx;
   fit.points = static_cast<int>(x.size());
   double ss_res = 0;
   for (size_t k = 0; k < x.size(); ++k) {
     const double e = y[k] - (fit.intercept + fit.slope * x[k]);
     ss_res += e * e;
   }
-  fit.r2 = syy == 0 ? 1.0 : 1.0 - ss_res / syy;
+  fit.r2 = c.syy == 0 ? 1.0 : 1.0 - ss_res / c.syy;
   return fit;
 }
 
 double PearsonCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
   CheckSizes(x, y, "PearsonCorrelation");
   if (x.size() < 2) return std::numeric_limits<double>::quiet_NaN();
-  const double mx = Mean(x), my = Mean(y);
-  double sxx = 0, sxy = 0, syy = 0;
-  for (size_t k = 0; k < x.size(); ++k) {
-    sxx += (x[k] - mx) * (x[k] - mx);
-    sxy += (x[k] - mx) * (y[k] - my);
-    syy += (y[k] - my) * (y[k] - my);
-  }
-  if (sxx == 0 || syy == 0) return std::numeric_limits<double>::quiet_NaN();
-  return sxy / std::sqrt(sxx * syy);
+  const CentredSums c = Centred(x, y);
+  if (c.sxx == 0 || c.syy == 0) return std::numeric_limits<double>::quiet_NaN();
+  return c.sxy / std::sqrt(c.sxx * c.syy);
 }
 
 double BandLevel_dBA(const std::vector<SpectrumBand>& spectrum, double lower_Hz, double upper_Hz) {

@@ -12,6 +12,7 @@
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "studies/toml_file.hpp"
 
 namespace tpn::studies {
 namespace {
@@ -108,17 +109,7 @@ std::string Fnv1aHex(std::string_view text) {
 }
 
 StudyPlan MakePlan(const StudySpec& spec, std::string_view tpn_version) {
-  toml::table base;
-  try {
-    base = toml::parse_file(spec.base_case.string());
-  } catch (const toml::parse_error& e) {
-    core::InputErrorInfo info;
-    info.file = spec.base_case.string();
-    info.line = static_cast<int>(e.source().begin.line);
-    info.problem = fmt::format("malformed TOML: {}", e.description());
-    info.accepted = "TOML 1.0 (https://toml.io)";
-    throw core::InputError(info);
-  }
+  const toml::table base = ParseTomlFile(spec.base_case);
   StudyPlan plan;
   plan.spec = spec;
   const std::vector<Settings> settings = ExpandDesigns(spec.designs);

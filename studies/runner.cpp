@@ -124,7 +124,7 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
   const auto t0 = Clock::now();
   RunSummary summary;
   summary.total = static_cast<int>(plan.cases.size());
-  std::vector<const PlannedCase*> todo;
+  std::vector<const PlannedCase*> to_run;
   std::mutex lock;  // guards summary, `running`, and calls of `say`
   std::map<std::string, Clock::time_point> running;
   for (std::size_t k = 0; k < plan.cases.size(); ++k) {
@@ -138,13 +138,13 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
       if (status["ok"] != true) ++summary.failed;
       continue;
     }
-    todo.push_back(&c);
+    to_run.push_back(&c);
   }
   io::CreateOutputDirectory(out / "cases");
   say(fmt::format(
       "{} cases{}: {} done before, {} to run, {} at a time", summary.mine,
       options.ranks > 1 ? fmt::format(" (rank {} of {})", options.rank, options.ranks) : "",
-      summary.reused, todo.size(), options.jobs));
+      summary.reused, to_run.size(), options.jobs));
 
   // A heartbeat naming the cases that run, so that a long case shows it is alive.
   std::condition_variable wake;
@@ -166,10 +166,10 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
   tbb::task_arena arena(options.jobs);
   arena.execute([&] {
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+        tbb::blocked_range<std::size_t>(0, to_run.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            const PlannedCase& c = *todo[k];
+            const PlannedCase& c = *to_run[k];
             const std::filesystem::path folder = CaseFolder(out, c);
             // The folder is the study's own: what an earlier attempt or other inputs left there
             // (a status, a spectra.csv another analysis wrote) must not be read as this case's.
@@ -209,7 +209,7 @@ RunSummary RunCases(const StudyPlan& plan, const std::filesystem::path& out,
             say(fmt::format("[{}/{}] {} {}: {} in {} | {} failed, ETA {}", done, summary.mine, c.id,
                             c.label, message.empty() ? "done" : "FAILED: " + message,
                             Duration(seconds), summary.failed,
-                            Duration(mean_s * static_cast<double>(todo.size() - done_now))));
+                            Duration(mean_s * static_cast<double>(to_run.size() - done_now))));
           }
         },
         tbb::simple_partitioner());

@@ -11,6 +11,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "studies/toml_file.hpp"
 
 namespace tpn::studies {
 namespace {
@@ -320,15 +321,9 @@ std::vector<std::string> DefaultMetrics(CaseAnalysis analysis, const std::string
   return {};
 }
 
-StudySpec LoadStudy(const std::filesystem::path& file) {
-  StudyReader reader(file);
-  if (!std::filesystem::is_regular_file(file))
-    reader.Fail(nullptr, "", "",
-                std::filesystem::exists(file) ? "not a regular file" : "file not found",
-                "a study file (TOML), e.g. data/studies/speed_load.toml");
-  toml::table root;
+toml::table ParseTomlFile(const std::filesystem::path& file) {
   try {
-    root = toml::parse_file(file.string());
+    return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
     core::InputErrorInfo info;
     info.file = file.string();
@@ -337,6 +332,15 @@ StudySpec LoadStudy(const std::filesystem::path& file) {
     info.accepted = "TOML 1.0 (https://toml.io)";
     throw core::InputError(info);
   }
+}
+
+StudySpec LoadStudy(const std::filesystem::path& file) {
+  StudyReader reader(file);
+  if (!std::filesystem::is_regular_file(file))
+    reader.Fail(nullptr, "", "",
+                std::filesystem::exists(file) ? "not a regular file" : "file not found",
+                "a study file (TOML), e.g. data/studies/speed_load.toml");
+  const toml::table root = ParseTomlFile(file);
   reader.CheckKeys(root, "", {"study", "set", "designs", "analyses"});
   const auto* study = root.get_as<toml::table>("study");
   if (!study) reader.Fail(nullptr, "study", "", "missing section", "a [study] table");
