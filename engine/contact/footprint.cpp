@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/timing.hpp"
 #include "pavement/motion.hpp"
+#include "structure/explicit_dynamics.hpp"
 #include "structure/follower_pressure.hpp"
 #include "structure/linear_static.hpp"
 
@@ -29,6 +30,20 @@ pavement::PavementPose StaticPose(double height_m) {
   return pavement::PoseAt(still, 0.0);
 }
 
+// The centrifugal load of a tire spinning at ω about the y axis: m_i ω² (x_i, 0, z_i) on node
+// i's translations, at the positions given (FootprintOptions::spin_rad_s).
+Eigen::VectorXd CentrifugalForce(const std::vector<double>& mass_kg, double spin_rad_s,
+                                 const std::vector<Eigen::Vector3d>& positions_m) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * static_cast<Eigen::Index>(positions_m.size()));
+  const double w2 = spin_rad_s * spin_rad_s;
+  for (std::size_t n = 0; n < mass_kg.size() && n < positions_m.size(); ++n) {
+    const auto row = 6 * static_cast<Eigen::Index>(n);
+    f(row) = mass_kg[n] * w2 * positions_m[n].x();
+    f(row + 2) = mass_kg[n] * w2 * positions_m[n].z();
+  }
+  return f;
+}
+
 // Everything the load steps share.
 struct Solver {
   Solver(const structure::TireStructure& t, const pavement::Surface& s, const FootprintOptions& o,
@@ -42,6 +57,7 @@ struct Solver {
   const ContactSurface& contact;
   const FootprintProgress& progress;
   structure::FreeDofs free;
+  std::vector<double> mass_kg;  // lumped translational masses when spinning, else empty
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
   bool analyzed = false;
   bool factored = false;     // ldlt holds a usable factorisation
@@ -69,6 +85,8 @@ struct Solver {
     it.contact =
         EvaluateContact(contact, tire.model, q, surface, StaticPose(height_m), history, true);
     it.residual = it.internal.force - it.pressure - it.contact.force;
+    if (!mass_kg.empty())
+      it.residual -= CentrifugalForce(mass_kg, options.spin_rad_s, q.Positions(tire.model));
     return it;
   }
 
@@ -79,7 +97,15 @@ struct Solver {
     k -= structure::AssemblePressureLoadStiffness(tire.model, q.Positions(tire.model),
                                                   tire.inflation);
     SparseMatrix kc(k.rows(), k.cols());
-    kc.setFromTriplets(e.contact.stiffness.begin(), e.contact.stiffness.end());
+    std::vector<Eigen::Triplet<double>> triplets = e.contact.stiffness;
+    // The centrifugal load's tangent: ∂(m ω² r⊥)/∂x = m ω² P⊥, so K loses it (spin softening).
+    const double w2 = options.spin_rad_s * options.spin_rad_s;
+    for (std::size_t n = 0; n < mass_kg.size(); ++n) {
+      const auto row = 6 * static_cast<int>(n);
+      triplets.emplace_back(row, row, -mass_kg[n] * w2);
+      triplets.emplace_back(row + 2, row + 2, -mass_kg[n] * w2);
+    }
+    kc.setFromTriplets(triplets.begin(), triplets.end());
     k += kc;
     const SparseMatrix k_ff = structure::RestrictToFree(k, free);
     const Clock::time_point t0 = Clock::now();
@@ -215,6 +241,8 @@ bool FootprintOptions::IsValid(std::string* why) const {
     return fail(fmt::format("refactor_ratio = {:g}: must be in [0, 1)", refactor_ratio));
   if (!(max_height_step_ratio > 0.0))
     return fail(fmt::format("max_height_step_ratio = {:g}: must be > 0", max_height_step_ratio));
+  if (!(spin_rad_s >= 0.0 && spin_rad_s < 2000.0))
+    return fail(fmt::format("spin_rad_s = {:g}: must be in [0, 2000)", spin_rad_s));
   return true;
 }
 
@@ -248,20 +276,38 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
   const structure::CorotationalModel cr =
       structure::MakeCorotationalModel(tire.model, tire.options.inflation.assembly);
 
-  // 1. Inflation on the fixed rim (tire_structure.hpp).
+  // 1. Inflation on the fixed rim (tire_structure.hpp), spinning if asked (at the rest positions:
+  //    the load steps below take it where the nodes are).
   Clock::time_point t0 = Clock::now();
   structure::LinearStaticProblem inflate;
   inflate.constraints = tire.rim_constraints;
   inflate.pressures = tire.inflation;
+  std::vector<double> spin_mass_kg;
+  if (options.spin_rad_s > 0.0) {
+    spin_mass_kg = structure::LumpMass(tire.model, structure::ExplicitOptions{}).translational_kg;
+    const Eigen::VectorXd f =
+        CentrifugalForce(spin_mass_kg, options.spin_rad_s, tire.model.nodes_m);
+    for (std::size_t n = 0; n < spin_mass_kg.size(); ++n) {
+      structure::NodalLoad load;
+      load.node = static_cast<int>(n);
+      load.load = f.segment<6>(6 * static_cast<Eigen::Index>(n));
+      if (load.load.squaredNorm() > 0.0) inflate.nodal_loads.push_back(load);
+    }
+  }
   structure::NonlinearStaticResult inflated =
       structure::SolveNonlinearStatic(cr, inflate, tire.options.inflation);
   run.inflation = inflated.report;
   run.inflation_s = SecondsSince(t0);
-  say(fmt::format("inflation to {:.0f} kPa: {}", tire.inflation_Pa * 1e-3,
-                  inflated.report.BriefReport()));
+  say(fmt::format(
+      "inflation to {:.0f} kPa{}: {}", tire.inflation_Pa * 1e-3,
+      options.spin_rad_s > 0.0
+          ? fmt::format(", spinning at {:.3f} rad/s (centrifugal load)", options.spin_rad_s)
+          : "",
+      inflated.report.BriefReport()));
 
   Solver solver(tire, surface, options, cr, run.contact, progress);
   solver.free = structure::FreeDofsAfter(tire.model.DofCount(), tire.rim_constraints);
+  solver.mass_kg = std::move(spin_mass_kg);
   auto timings = [&] {
     say(fmt::format("    assembly {:.2f} s, factor {:.2f} s ({}), solve {:.2f} s",
                     solver.assembly_s, solver.factor_s, solver.factorizations, solver.solve_s));

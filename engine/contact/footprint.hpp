@@ -62,6 +62,14 @@ struct FootprintOptions {
   int max_step_halvings = 4;
   // One progress line per Newton iteration and the time split per load (for diagnosis).
   bool report_iterations = false;
+  // The footprint of the tire spinning at this ω (rad/s, about the axle, the y axis) as it is
+  // about to roll: every node carries the centrifugal load m_i ω² r⊥ (m_i its lumped translational
+  // mass, structure::LumpMass; r⊥ its offset from the axle in the wheel plane). The inflation
+  // takes it at the rest positions (a dead load); each load step at the current positions, with
+  // its tangent −ω² m_i P⊥ (spin softening) in K. A rolling run starts from this state
+  // (rolling.hpp), so it does not meet the tire's centrifugal growth as a step at t = 0.
+  // 0 (default): the tire at rest, as a footprint is measured. In [0, 2000).
+  double spin_rad_s = 0.0;
 
   // False with "field = value: rule" in *why (if non-null).
   bool IsValid(std::string* why) const;

@@ -319,20 +319,45 @@ struct RollingRun::Impl {
 void RollingRun::Impl::Start() {
   ThrowIfInvalid(setup, options, tire);
 
-  // 1. The static footprint at the load.
-  result.footprint = SolveFootprints(tire, surface, {setup.load_N}, options.footprint, progress);
+  // 1. The footprint at the load; for the steady start, of the tire spinning at the ω it will
+  //    roll at (footprint.hpp, spin_rad_s). That ω needs r_e, which needs the footprint: the
+  //    first footprint spins at the unloaded outer radius's ω (or the given free-rolling ω), and
+  //    is solved again at its own ω0 when the two differ by more than 0.2 % (at 3 %, F_z started
+  //    8 % low on the standard case at 90 km/h). Scaled masses (s²m) spin at s ω, the ω their
+  //    centrifugal load m s² ω² needs.
+  const bool given = std::isfinite(setup.free_rolling_omega_rad_s);
+  auto start_omega = [&](const FootprintRun& run) {
+    const double outer_radius_m = -run.first_touch_height_m;
+    const double estimate_m = outer_radius_m - run.footprints.front().deflection_m / 3.0;
+    result.effective_radius_m =
+        given ? setup.speed_m_s / setup.free_rolling_omega_rad_s : estimate_m;
+    return (1.0 - setup.slip_ratio) * setup.speed_m_s / result.effective_radius_m;
+  };
+  FootprintOptions footprint_options = options.footprint;
+  if (options.steady_start && options.spinning_footprint && setup.speed_m_s > 0.0) {
+    double rest_radius_m = 0.0;
+    for (const Eigen::Vector3d& x : tire.model.nodes_m)
+      rest_radius_m = std::max(rest_radius_m, std::hypot(x.x(), x.z()));
+    const double omega_guess =
+        given ? setup.free_rolling_omega_rad_s : setup.speed_m_s / rest_radius_m;
+    footprint_options.spin_rad_s = (1.0 - setup.slip_ratio) * omega_guess * options.mass_scaling;
+  }
+  result.footprint = SolveFootprints(tire, surface, {setup.load_N}, footprint_options, progress);
+  omega_rad_s = start_omega(result.footprint);
+  const double spin_rad_s = omega_rad_s * options.mass_scaling;
+  if (footprint_options.spin_rad_s > 0.0 &&
+      std::abs(spin_rad_s - footprint_options.spin_rad_s) > 2e-3 * spin_rad_s) {
+    footprint_options.spin_rad_s = spin_rad_s;
+    result.footprint = SolveFootprints(tire, surface, {setup.load_N}, footprint_options, progress);
+    omega_rad_s = start_omega(result.footprint);
+  }
   const Footprint& fp = result.footprint.footprints.front();
   const ContactSurface& cs = result.footprint.contact;
 
   // 2. ω: the free hub starts at the r_e estimate and finds its own; a prescribed slip uses the
   //    given free-rolling ω or the estimate (rolling.hpp).
-  const double outer_radius_m = -result.footprint.first_touch_height_m;
-  const double estimate_m = outer_radius_m - fp.deflection_m / 3.0;
-  const bool given = std::isfinite(setup.free_rolling_omega_rad_s);
-  result.effective_radius_m = given ? setup.speed_m_s / setup.free_rolling_omega_rad_s : estimate_m;
   result.effective_radius_estimated = !given;
   free_hub = setup.free_hub && setup.slip_ratio == 0.0;
-  omega_rad_s = (1.0 - setup.slip_ratio) * setup.speed_m_s / result.effective_radius_m;
   result.omega_start_rad_s = omega_rad_s;
 
   // 3. The explicit model.

@@ -4,7 +4,8 @@
 // Stages:
 //   1. the static footprint at the wheel load (footprint.hpp): inflation, then the pavement
 //      brought up under load control — the state, pavement height, friction history and the
-//      vertical stiffness k_v = ∂F_z/∂z of the loaded tire;
+//      vertical stiffness k_v = ∂F_z/∂z of the loaded tire; for the steady start, of the tire
+//      spinning at ω0, grown under its centrifugal load (RollingOptions::spinning_footprint);
 //   2. the tire set rolling at ω0 (with the velocities of steady rolling, or spinning as a rigid
 //      body: RollingOptions::steady_start), the pavement set moving, and
 //      the explicit central-difference integration (structure/explicit_dynamics.hpp) of the
@@ -102,8 +103,14 @@ struct RollingOptions {
   // have when rolling; the nodes in the patch start with no velocity into the road. False: the
   // footprint's state turned as a rigid body (the material entering and leaving the patch starts
   // with none of them). Standard case, first 0.05 revolution: F_z rms 793 N spinning, 167 N
-  // steady; the CPX level moves by 0.2 dB (README: the 315–400 Hz hump is not this).
+  // steady; the CPX level moves by 0.2 dB.
   bool steady_start = true;
+  // With the steady start, the footprint is that of the tire spinning at ω0 (footprint.hpp,
+  // spin_rad_s): the tread has grown under its centrifugal load before it rolls. False: the
+  // footprint at rest, which meets that load as a step at t = 0 — on the standard case at
+  // 90 km/h F_z then starts 28 % above the load and rings at 250–500 Hz for ≈ 0.1 s, the
+  // "315–400 Hz hump" of the coupled runs (README, "The start's centrifugal step").
+  bool spinning_footprint = true;
   // ζ_N of the contact's normal damping (contact.hpp, "Normal damping"): 1 = critical, near the
   // inelastic landing of the thesis's constraint contact (restitution 0.14); 0 = an undamped
   // penalty spring (the tread bounces on it at ≈ 1.5 kHz on the standard mesh). [0, 2].

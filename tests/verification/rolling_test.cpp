@@ -154,6 +154,31 @@ TEST(Rolling, SteadyStartAndContactDampingCalmTheFirstRevolution) {
   EXPECT_LT(c.dynamics.max_balance_error, 0.01);
 }
 
+TEST(Rolling, ASpinningFootprintTakesTheCentrifugalStepOutOfTheStart) {
+  // RollingOptions::spinning_footprint: the tire that starts rolling from its footprint at rest
+  // meets its centrifugal load (m ω² r⊥, ∝ V²) as a step at t = 0, pushes into the road and rings;
+  // started from the footprint of the spinning tire it has grown already. 90 km/h, 1000 N, where
+  // that load is largest against the wheel load; the first 0.1 revolution recorded from t = 0.
+  // Reference: the load W that the load control holds on average.
+  RollingSetup setup;
+  setup.speed_m_s = 90.0 / 3.6;
+  setup.load_N = 1000.0;
+  RollingOptions at_rest = Options(0.7, 0.1, 0.0);
+  at_rest.spinning_footprint = false;
+  RollingOptions spinning = at_rest;
+  spinning.spinning_footprint = true;
+  const RollingResult a = RollQuick(setup, at_rest);
+  const RollingResult b = RollQuick(setup, spinning);
+  // The spinning tire touches lower: its outer radius has grown.
+  EXPECT_GT(-b.footprint.first_touch_height_m, -a.footprint.first_touch_height_m + 1e-4);
+  const double excess_at_rest = std::abs(a.mean_force_N.z() - setup.load_N);
+  const double excess_spinning = std::abs(b.mean_force_N.z() - setup.load_N);
+  // Seen: mean F_z 1334.7 N from rest, 985.3 N spinning (the F_z swing is the 24 stations'
+  // element passing on this mesh, in both: 91 % and 104 %).
+  EXPECT_GT(excess_at_rest, 0.1 * setup.load_N);
+  EXPECT_LT(excess_spinning, 0.25 * excess_at_rest);
+}
+
 TEST(Rolling, FootprintAndRollingDoNotDependOnTheThreadCount) {
   // The project's rule: 1 vs 2 threads agree to round-off. Assembly sums in element order and
   // contact runs in node order, so here they agree exactly.

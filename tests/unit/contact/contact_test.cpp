@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "contact/footprint.hpp"
@@ -217,6 +218,41 @@ TEST(SolveFootprints, ConvergesOnATexturedSurface) {
   const Footprint& f = run.footprints.front();
   EXPECT_NEAR(f.load_N, 3000.0, 0.005 * 3000.0);  // load control, the 0.5 %
   EXPECT_GT(f.patch.area_m2, 0.0);
+}
+
+TEST(SolveFootprints, ASpinningTireGrowsWithTheSquareOfItsSpin) {
+  // FootprintOptions::spin_rad_s: the centrifugal load m ω² r⊥ is linear in ω², and the tire's
+  // growth under it small (≈ 1 mm at 90 km/h), so the inflated tire's outer radius grows as ω²:
+  // twice the spin, four times the growth (reference: linear response; tolerance 3 % for the
+  // geometric stiffening and the spin softening, which act in opposite directions). The load is
+  // still met (load control, the 0.5 %).
+  const core::Case c =
+      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");
+  const structure::TireStructure tire = structure::BuildTireStructure(c);
+  auto outer_radius_m = [&](double spin_rad_s, double* load_N) {
+    FootprintOptions o;
+    o.spin_rad_s = spin_rad_s;
+    const FootprintRun run = SolveFootprints(tire, pavement::Surface::Smooth(), {1000.0}, o);
+    *load_N = run.footprints.front().load_N;
+    return -run.first_touch_height_m;
+  };
+  double load_N = 0.0;
+  const double at_rest = outer_radius_m(0.0, &load_N);
+  const double at_90kmh = outer_radius_m(75.0, &load_N);  // ≈ 25 m/s on r_e ≈ 0.33 m
+  EXPECT_NEAR(load_N, 1000.0, 5.0);
+  const double at_180kmh = outer_radius_m(150.0, &load_N);
+  EXPECT_NEAR(load_N, 1000.0, 5.0);
+  const double growth_m = at_90kmh - at_rest;
+  fmt::print(
+      "outer radius at rest {:.3f} mm; growth at 75 rad/s {:.3f} mm, at 150 rad/s {:.3f} mm\n",
+      at_rest * 1e3, growth_m * 1e3, (at_180kmh - at_rest) * 1e3);
+  EXPECT_GT(growth_m, 0.0);
+  EXPECT_NEAR((at_180kmh - at_rest) / growth_m, 4.0, 0.12);
+  FootprintOptions bad;
+  bad.spin_rad_s = -1.0;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("spin_rad_s = -1"), std::string::npos) << why;
 }
 
 }  // namespace
