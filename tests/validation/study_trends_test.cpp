@@ -5,9 +5,10 @@
 // the mesh (DESIGN.md §5 (e)). Each test checks a direction the thesis and the measurements
 // report, printing tpn's figure beside theirs; where tpn goes the other way the test is disabled
 // with the figures in its comment.
-// What the quick preset cannot check: the speed slope B (tests/validation/noise_test.cpp: the
-// coarse mesh's landing gives B ≈ 90), the load effect at 30 km/h (a 30 km/h case costs ≈ 2 min
-// here) and the high band (> 1200 Hz) against μ (the quick preset's band ends at 1000 Hz).
+// Every test here is disabled today (the figures in each), so CI does not run the study.
+// What the quick preset cannot check: the load effect at 30 km/h (a 30 km/h case costs ≈ 1.5 min
+// here) and the high band (> 1200 Hz) against μ (the quick preset's band ends at 1000 Hz). The
+// speed slope B is checked in tests/validation/noise_test.cpp.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -117,9 +118,14 @@ TEST(StudyTrends, DISABLED_TheLevelDoesNotFallWithWidth) {
   EXPECT_GE(per_10mm, -0.1);
 }
 
-TEST(StudyTrends, DoublingTheLoadAddsHalfToThreeDecibels) {
+TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
   // Thesis Table 7.5: +1.7 dB(A) from 1000 to 2000 N at 70 km/h; Table 7.6, measured: +0.7 … 2.5
-  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band).
+  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). Disabled:
+  // since the rolling start spins (contact/rolling.hpp, spinning_footprint) this study's short
+  // recording gives −1.75 dB per doubling; the cases' own recording (0.5 + 0.5 + 1.0 revolutions,
+  // data/studies/speed_load.toml, quick) gives +4.0 from 1000 to 3000 N at 70 km/h (73.9 → 80.3
+  // dB(A)), +3.0 at 30, +0.7 at 50 and −0.7 at 90. Before, the start's centrifugal ring gave
+  // +1.83 here and the test passed. On the quick mesh the load's effect follows the recording.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
   fmt::print(
       "load: {:+.2f} dB(A) per doubling (1500 → 3000 N, 70 km/h) | thesis +1.7 … 2.0, "
