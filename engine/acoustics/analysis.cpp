@@ -97,4 +97,13 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
   return r;
 }
 
+RecordHalves AnalyseHalves(std::span<const double> pressure_Pa, double sample_rate_Hz,
+                           const AnalysisOptions& options) {
+  const std::size_t half = pressure_Pa.size() / 2;
+  RecordHalves h;
+  h.first = AnalysePressure(pressure_Pa.first(half), sample_rate_Hz, options);
+  h.second = AnalysePressure(pressure_Pa.subspan(half, half), sample_rate_Hz, options);
+  return h;
+}
+
 }  // namespace tpn::acoustics

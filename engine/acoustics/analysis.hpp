@@ -61,4 +61,20 @@ struct AnalysisResult {
 AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sample_rate_Hz,
                                const AnalysisOptions& options);
 
+// Whether a record is stationary: its first and second halves analysed alike. A run that has not
+// settled (a start still ringing down, a flow still developing) shows as a level that moves
+// between them, and then depends on how long it was recorded. Each half has half the record's
+// frequency resolution (Welch's segment length resolved for the half), so a half's levels differ
+// from the whole record's by that too; compare the halves with each other. Throws as
+// AnalysePressure when a half is too short for one segment.
+struct RecordHalves {
+  AnalysisResult first, second;
+  // second − first, dB: of the overall weighted level without the separated tones.
+  [[nodiscard]] double BroadbandChange_dB() const {
+    return second.overall_broadband_weighted_dB - first.overall_broadband_weighted_dB;
+  }
+};
+RecordHalves AnalyseHalves(std::span<const double> pressure_Pa, double sample_rate_Hz,
+                           const AnalysisOptions& options);
+
 }  // namespace tpn::acoustics

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "acoustics/probes.hpp"
 #include "acoustics/spl_map.hpp"
+#include "core/error.hpp"
 #include "fsi/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
@@ -42,13 +45,58 @@ std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, do
   return tones;
 }
 
-std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
-                                                  const std::vector<MarkedTone>& tones) {
+namespace {
+
+acoustics::AnalysisOptions AnalysisOptionsOf(const core::Case& c,
+                                             const std::vector<MarkedTone>& tones) {
   acoustics::AnalysisOptions ao;
   ao.fmin_Hz = c.run.fmin_Hz;
   ao.fmax_Hz = c.run.fmax_Hz;
   for (const MarkedTone& t : tones) ao.separated_tones_Hz.push_back(t.frequency_Hz);
-  return acoustics::AnalyseProbes(*r.recorder, ao);
+  return ao;
+}
+
+}  // namespace
+
+std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
+                                                  const std::vector<MarkedTone>& tones) {
+  return acoustics::AnalyseProbes(*r.recorder, AnalysisOptionsOf(c, tones));
+}
+
+std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
+    const core::Case& c, const fsi::AirRunResult& r, const std::vector<MarkedTone>& tones) {
+  const acoustics::AnalysisOptions ao = AnalysisOptionsOf(c, tones);
+  std::vector<std::optional<acoustics::RecordHalves>> halves;
+  for (int i = 0; i < r.recorder->ProbeCount(); ++i) {
+    try {
+      halves.emplace_back(acoustics::AnalyseHalves(r.recorder->Samples(i),
+                                                   r.recorder->Options().sample_rate_Hz, ao));
+    } catch (const core::InputError&) {
+      halves.emplace_back();  // a half too short for one segment: no figure, not an error
+    }
+  }
+  return halves;
+}
+
+nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves) {
+  if (!halves) return nullptr;
+  return {{"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
+          {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
+          {"change_dB", halves->BroadbandChange_dB()}};
+}
+
+void PrintSettlingNotes(const fsi::AirRunResult& r,
+                        const std::vector<std::optional<acoustics::RecordHalves>>& halves,
+                        double threshold_dB) {
+  for (std::size_t p = 0; p < halves.size() && p < r.probes.size(); ++p) {
+    if (!halves[p] || std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB) continue;
+    fmt::print(
+        "note: {}: without the tones {:.1f} dB(A) over the recording's first half, {:.1f} over "
+        "its second ({:+.1f} dB): the run has not settled, and its level depends on how long it "
+        "is recorded (more run.settle_revolutions)\n",
+        r.probes[p].name, halves[p]->first.overall_broadband_weighted_dB,
+        halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB());
+  }
 }
 
 std::string SpectraCsv(const fsi::AirRunResult& r, const std::vector<acoustics::AnalysisResult>& a,

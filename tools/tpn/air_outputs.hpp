@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,22 @@ std::vector<MarkedTone> ElementPassingTones(int stations, double omega_rad_s, do
 // separated from the broadband levels (acoustics/tones.hpp).
 std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
                                                   const std::vector<MarkedTone>& tones = {});
+
+// The same per microphone for the two halves of the recording (acoustics::AnalyseHalves): how
+// far the level still moves while it is recorded. Empty where a half is too short to analyse.
+std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
+    const core::Case& c, const fsi::AirRunResult& r, const std::vector<MarkedTone>& tones = {});
+
+// summary.json's "settling" of one microphone: the level without the tones of each half and the
+// change, second − first (null when the halves could not be analysed).
+nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves);
+
+// A note for each microphone whose level without the tones moves by more than threshold_dB
+// between the halves of the recording: the run had not settled, and its level depends on the
+// recording's length.
+void PrintSettlingNotes(const fsi::AirRunResult& r,
+                        const std::vector<std::optional<acoustics::RecordHalves>>& halves,
+                        double threshold_dB = 1.0);
 
 // spectra.csv: microphone, band_Hz, power_Pa2, level_dB, level_dBA and, when tones are given,
 // level_dBA_without_tones (the band's broadband) and a column `artefact` naming the tones (e.g.

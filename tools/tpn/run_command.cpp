@@ -202,6 +202,7 @@ int RunRunCommand(const RunArgs& given) {
       coupled ? ElementPassingTones(stations, coupled->rolling.mean_omega_rad_s, c.run.fmax_Hz)
               : std::vector<MarkedTone>{};
   const auto analyses = AnalyseAir(c, air, tones);
+  const auto halves = AnalyseAirHalves(c, air, tones);
 
   io::CreateOutputDirectory(out);
   WriteAirFiles(
@@ -243,6 +244,8 @@ int RunRunCommand(const RunArgs& given) {
         // never counted as physics); equal to the above when there are none.
         {"overall_dBA_without_tones", analyses[p].overall_broadband_weighted_dB},
         {"overall_dBA_500_2500Hz_without_tones", analyses[p].band_limited_broadband_weighted_dB},
+        // The same over each half of the recording: a run that has not settled moves between them.
+        {"settling", SettlingJson(halves[p])},
         {"spl_dB", analyses[p].spl_dB},
         {"position_mm",
          {1e3 * air.probes[p].position_m.x(), 1e3 * air.probes[p].position_m.y(),
@@ -295,6 +298,7 @@ int RunRunCommand(const RunArgs& given) {
   std::filesystem::remove(out / std::string(fsi::kCheckpointFileName), ignored);
 
   PrintLevels(air, analyses, !tones.empty());
+  PrintSettlingNotes(air, halves);
   if (!tones.empty())
     fmt::print(
         "\nelement passing at {:.0f} Hz and harmonics: a mesh artefact, marked in spectra.csv "

@@ -298,6 +298,14 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   EXPECT_LT(rear["overall_dBA_without_tones"].get<double>(), rear["overall_dBA"].get<double>());
   EXPECT_LE(rear["overall_dBA_500_2500Hz_without_tones"].get<double>(),
             rear["overall_dBA_500_2500Hz"].get<double>() + 1e-9);
+  // The recording's halves (acoustics::AnalyseHalves, tested on analytic records): written, and
+  // their change is second − first.
+  ASSERT_TRUE(rear.contains("settling"));
+  ASSERT_TRUE(rear["settling"].is_object()) << rear["settling"].dump();
+  EXPECT_NEAR(rear["settling"]["change_dB"].get<double>(),
+              rear["settling"]["second_half_dBA_without_tones"].get<double>() -
+                  rear["settling"]["first_half_dBA_without_tones"].get<double>(),
+              1e-9);
   bool marked = false;
   while (std::getline(spectra, line))
     marked = marked || (line.rfind("cpx_rear," + band + ",", 0) == 0 &&
