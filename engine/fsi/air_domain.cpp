@@ -103,7 +103,7 @@ remesh::TensorGrid CapsGrid(AirDomain d) {
 fluid::Grid InitialAirGrid(const AirDomain& d, const std::string& case_file) {
   const remesh::TensorGrid grid = CapsGrid(d);
   const std::int64_t n = grid.CellCount();
-  if (static_cast<double>(n) > 1.1 * static_cast<double>(d.target_cells)) {
+  if (static_cast<double>(n) > kInitialCellSlack * static_cast<double>(d.target_cells)) {
     // The band the target can carry: bisect the spacing for the caps-only count.
     double lo = d.wave_spacing_m, hi = 20.0 * d.wave_spacing_m;
     for (int it = 0; it < 40; ++it) {

@@ -54,9 +54,17 @@ AirDomain AirDomainFor(const core::Case& c, const acoustics::TireEnvelope& tire,
 // domain.
 remesh::AxisRefinementOptions RefinementOptions(const AirDomain& domain);
 
+// How far the first grid may exceed the cell target before the band is refused. The target's
+// ±10 % (DESIGN.md §7) is what the adaptation aims at (remesh/search.hpp); the band's caps alone
+// can need more on a taller or wider tire, and the thesis's own matrix must run on the standard
+// preset: at 90 km/h and 3000 N the spinning tire (contact/rolling.hpp) needs 221 840 cells,
+// 10.9 % over 200 000. Above 10 % the air's first progress line says by how much.
+inline constexpr double kInitialCellSlack = 1.25;
+
 // The first grid, before any flow: the caps alone (Ω_i at λ/10, growth-limited outside).
-// Throws core::InputError if it exceeds the cell target by more than 10 %, naming run.fmax_Hz
-// and mesh.fluid_cells, the cell size the band needs and the band the target can carry.
+// Throws core::InputError if it exceeds the cell target by more than kInitialCellSlack, naming
+// run.fmax_Hz and mesh.fluid_cells, the cell size the band needs and the band the target can
+// carry.
 fluid::Grid InitialAirGrid(const AirDomain& domain, const std::string& case_file);
 
 // The solver options of the case: air properties, the moving road, open faces with sponges,

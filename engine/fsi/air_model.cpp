@@ -59,13 +59,19 @@ AirModel::AirModel(const core::Case& c, fluid::BodySurface body,
   solver_ = std::make_unique<fluid::Solver>(std::move(grid), solver_options_);
   immersed_ = std::make_unique<fluid::ImmersedBody>(*solver_, body_);
   result.body_build_s += immersed_->statistics().last_build_s;
+  const double over_target =
+      static_cast<double>(solver_->grid().CellCount()) / static_cast<double>(d.target_cells);
   say(fmt::format(
       "air: {} cells ({} × {} × {}), h = {:.1f} mm in Ω_i (λ/10 at {:g} Hz), body {} solid / {} "
-      "ghost cells, build {:.2f} s",
+      "ghost cells, build {:.2f} s{}",
       solver_->grid().CellCount(), solver_->grid().Cells(0), solver_->grid().Cells(1),
       solver_->grid().Cells(2), 1e3 * d.wave_spacing_m, d.fmax_Hz,
       immersed_->statistics().solid_cells, immersed_->statistics().ghost_cells,
-      immersed_->statistics().last_build_s));
+      immersed_->statistics().last_build_s,
+      over_target > 1.1 ? fmt::format("; {:.1f} % above mesh.fluid_cells = {}: the band's λ/10 "
+                                      "needs them, and each step costs that much more",
+                                      100.0 * (over_target - 1.0), d.target_cells)
+                        : ""));
 
   acoustics::ProbeRecorderOptions ro;
   ro.sample_rate_Hz = c.output.probe_sample_rate_Hz;

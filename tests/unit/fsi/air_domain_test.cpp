@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/error.hpp"
@@ -90,6 +91,18 @@ TEST(AirDomain, BandTheCellTargetCannotCarryIsRefusedNamingWhatToChange) {
     EXPECT_NE(m.find("13.7 mm"), std::string::npos) << m;  // λ/10 at 2500 Hz
     EXPECT_NE(m.find("mesh.fluid_cells"), std::string::npos) << m;
   }
+}
+
+TEST(AirDomain, AGridUpToAQuarterOverTheTargetRunsAndBeyondIsRefused) {
+  // kInitialCellSlack (air_domain.hpp): the band's caps alone may exceed the cell target by up to
+  // 25 % (the standard preset's 90 km/h, 3000 N case needs +10.9 %); beyond, the band is refused.
+  const core::Case c = CaseWith(1000.0, core::MeshPreset::kQuick);
+  AirDomain d = AirDomainFor(c, Envelope(), Cpx());
+  const auto cells = static_cast<double>(InitialAirGrid(d, "case.toml").CellCount());
+  d.target_cells = static_cast<std::int64_t>(cells / 1.2);
+  EXPECT_EQ(static_cast<double>(InitialAirGrid(d, "case.toml").CellCount()), cells);
+  d.target_cells = static_cast<std::int64_t>(cells / 1.3);
+  EXPECT_THROW((void)InitialAirGrid(d, "case.toml"), core::InputError);
 }
 
 TEST(AirDomain, TransferBetweenGridsConservesMassAndMomentumToRoundOff) {
