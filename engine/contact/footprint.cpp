@@ -79,14 +79,13 @@ struct Solver {
   Iterate Evaluate(const structure::ShellState& q, double height_m,
                    const ContactHistory& history) const {
     Iterate it;
+    const std::vector<Eigen::Vector3d> positions_m = q.Positions(tire.model);
     it.internal = structure::CorotationalInternalForces(cr, q, structure::Tangent::kNone);
-    it.pressure =
-        structure::AssembleFollowerPressure(tire.model, q.Positions(tire.model), tire.inflation);
+    it.pressure = structure::AssembleFollowerPressure(tire.model, positions_m, tire.inflation);
     it.contact =
         EvaluateContact(contact, tire.model, q, surface, StaticPose(height_m), history, true);
     it.residual = it.internal.force - it.pressure - it.contact.force;
-    if (!mass_kg.empty())
-      it.residual -= CentrifugalForce(mass_kg, options.spin_rad_s, q.Positions(tire.model));
+    if (!mass_kg.empty()) it.residual -= CentrifugalForce(mass_kg, options.spin_rad_s, positions_m);
     return it;
   }
 
@@ -97,16 +96,16 @@ struct Solver {
     k -= structure::AssemblePressureLoadStiffness(tire.model, q.Positions(tire.model),
                                                   tire.inflation);
     SparseMatrix kc(k.rows(), k.cols());
-    std::vector<Eigen::Triplet<double>> triplets = e.contact.stiffness;
-    // The centrifugal load's tangent: ∂(m ω² r⊥)/∂x = m ω² P⊥, so K loses it (spin softening).
+    kc.setFromTriplets(e.contact.stiffness.begin(), e.contact.stiffness.end());
+    k += kc;
+    // The centrifugal load's tangent: ∂(m ω² r⊥)/∂x = m ω² P⊥, so K loses it (spin softening);
+    // on the translations' diagonal, which the shell's K already holds.
     const double w2 = options.spin_rad_s * options.spin_rad_s;
     for (std::size_t n = 0; n < mass_kg.size(); ++n) {
-      const auto row = 6 * static_cast<int>(n);
-      triplets.emplace_back(row, row, -mass_kg[n] * w2);
-      triplets.emplace_back(row + 2, row + 2, -mass_kg[n] * w2);
+      const auto row = 6 * static_cast<Eigen::Index>(n);
+      k.coeffRef(row, row) -= mass_kg[n] * w2;
+      k.coeffRef(row + 2, row + 2) -= mass_kg[n] * w2;
     }
-    kc.setFromTriplets(triplets.begin(), triplets.end());
-    k += kc;
     const SparseMatrix k_ff = structure::RestrictToFree(k, free);
     const Clock::time_point t0 = Clock::now();
     if (!analyzed) {

@@ -322,9 +322,10 @@ void RollingRun::Impl::Start() {
   // 1. The footprint at the load; for the steady start, of the tire spinning at the ω it will
   //    roll at (footprint.hpp, spin_rad_s). That ω needs r_e, which needs the footprint: the
   //    first footprint spins at the unloaded outer radius's ω (or the given free-rolling ω), and
-  //    is solved again at its own ω0 when the two differ by more than 0.2 % (at 3 %, F_z started
-  //    8 % low on the standard case at 90 km/h). Scaled masses (s²m) spin at s ω, the ω their
-  //    centrifugal load m s² ω² needs.
+  //    is solved again at its own ω0 when the two differ by more than 0.2 % (standard case,
+  //    90 km/h, 1000 N: 3 % apart, F_z's first 10 ms averaged 918 N from the first footprint and
+  //    938 N from the second). Scaled masses (s²m) spin at s ω, the ω their centrifugal load
+  //    m s² ω² needs.
   const bool given = std::isfinite(setup.free_rolling_omega_rad_s);
   auto start_omega = [&](const FootprintRun& run) {
     const double outer_radius_m = -run.first_touch_height_m;
