@@ -1,6 +1,7 @@
 // Pressure record → Welch spectrum → one-third-octave band table → overall levels (Eq 4.23, 6.1).
 #include "acoustics/analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -42,6 +43,16 @@ double OverallDb(const std::vector<BandLevel>& bands, Level which, double fmin_H
   return SumLevelsDb(levels);
 }
 
+// The closest two of the tones below the Nyquist frequency, in bins; infinite for fewer than two.
+double ToneSpacingBins(std::vector<double> tones_Hz, double df_Hz, double nyquist_Hz) {
+  std::erase_if(tones_Hz, [&](double f) { return f >= nyquist_Hz; });
+  std::sort(tones_Hz.begin(), tones_Hz.end());
+  double spacing_Hz = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < tones_Hz.size(); ++i)
+    spacing_Hz = std::min(spacing_Hz, tones_Hz[i] - tones_Hz[i - 1]);
+  return spacing_Hz / df_Hz;
+}
+
 }  // namespace
 
 bool AnalysisOptions::IsValid(std::string* why) const {
@@ -59,13 +70,26 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
 
   const std::vector<Band> bands = AnalysedBands(options, sample_rate_Hz);
   const std::vector<double> powers = BandPowersPa2(spectrum, bands);
-  const std::vector<double> broadband =
-      options.separated_tones_Hz.empty()
-          ? powers
-          : BandPowersPa2(
-                WithoutTones(spectrum, options.separated_tones_Hz, options.tone_half_width_bins),
-                bands);
+  const double spacing_bins =
+      ToneSpacingBins(options.separated_tones_Hz, spectrum.df_Hz, 0.5 * sample_rate_Hz);
+  const bool separable = spacing_bins >= 2.0 * options.tone_half_width_bins + 2.0;
+  std::vector<double> broadband = powers;
+  if (!options.separated_tones_Hz.empty() && separable) {
+    WelchOptions tone_welch = options.welch;
+    tone_welch.window = options.tone_window;
+    tone_welch.segment_length = spectrum.segment_length;
+    broadband =
+        BandPowersPa2(WithoutTones(Welch(pressure_Pa, sample_rate_Hz, tone_welch),
+                                   options.separated_tones_Hz, options.tone_half_width_bins),
+                      bands);
+  } else if (!options.separated_tones_Hz.empty()) {
+    broadband = BandPowersPa2(
+        WithoutTones(spectrum, options.separated_tones_Hz, options.coarse_tone_half_width_bins),
+        bands);
+  }
   AnalysisResult r;
+  r.tones_separated = options.separated_tones_Hz.empty() || separable;
+  r.tone_spacing_bins = spacing_bins;
   r.weighting = options.weighting;
   r.bands.reserve(bands.size());
   for (std::size_t j = 0; j < bands.size(); ++j) {
@@ -99,10 +123,17 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
 
 RecordHalves AnalyseHalves(std::span<const double> pressure_Pa, double sample_rate_Hz,
                            const AnalysisOptions& options) {
-  const std::size_t half = pressure_Pa.size() / 2;
+  detail::ThrowIfFailed(detail::CheckAnalysisOptions(options));
+  const std::size_t n = pressure_Pa.size();
+  AnalysisOptions at_whole_resolution = options;
+  at_whole_resolution.welch.segment_length =
+      ResolvedSegmentLength(options.welch, n, sample_rate_Hz);
+  const std::size_t half = std::min(n, std::max(n / 2, at_whole_resolution.welch.segment_length));
   RecordHalves h;
-  h.first = AnalysePressure(pressure_Pa.first(half), sample_rate_Hz, options);
-  h.second = AnalysePressure(pressure_Pa.subspan(half, half), sample_rate_Hz, options);
+  h.first = AnalysePressure(pressure_Pa.first(half), sample_rate_Hz, at_whole_resolution);
+  h.second = AnalysePressure(pressure_Pa.last(half), sample_rate_Hz, at_whole_resolution);
+  h.half_samples = half;
+  h.shared_samples = 2 * half > n ? 2 * half - n : 0;
   return h;
 }
 

@@ -52,6 +52,11 @@ std::optional<core::InputErrorInfo> CheckAnalysisOptions(const AnalysisOptions& 
   if (!PositiveFinite(options.tone_half_width_bins)) {
     return core::ValueError("tone_half_width_bins", options.tone_half_width_bins,
                             "the half width of a separated tone must be positive and finite",
+                            "> 0 (bins; 5 suits the Blackman-Harris window)");
+  }
+  if (!PositiveFinite(options.coarse_tone_half_width_bins)) {
+    return core::ValueError("coarse_tone_half_width_bins", options.coarse_tone_half_width_bins,
+                            "the half width of a separated tone must be positive and finite",
                             "> 0 (bins; 3 suits the Hann window)");
   }
   for (const double f : options.separated_tones_Hz)

@@ -42,8 +42,22 @@ std::vector<double> PeriodicHann(std::size_t length) {
   return w;
 }
 
+// Periodic minimum 4-term Blackman–Harris window (Harris 1978, Table I):
+// w_n = a0 − a1 cos x + a2 cos 2x − a3 cos 3x, x = 2πn/L.
+std::vector<double> PeriodicBlackmanHarris(std::size_t length) {
+  constexpr double a0 = 0.35875, a1 = 0.48829, a2 = 0.14128, a3 = 0.01168;
+  std::vector<double> w(length);
+  const double step = 2.0 * std::numbers::pi / static_cast<double>(length);
+  for (std::size_t n = 0; n < length; ++n) {
+    const double x = step * static_cast<double>(n);
+    w[n] = a0 - a1 * std::cos(x) + a2 * std::cos(2.0 * x) - a3 * std::cos(3.0 * x);
+  }
+  return w;
+}
+
 std::vector<double> MakeWindow(Window window, std::size_t length) {
   if (window == Window::kHann) return PeriodicHann(length);
+  if (window == Window::kBlackmanHarris) return PeriodicBlackmanHarris(length);
   return std::vector<double>(length, 1.0);
 }
 

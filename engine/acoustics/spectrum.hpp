@@ -29,7 +29,11 @@ struct Spectrum {
 // Cost is that of one FFT of length N; lengths with large prime factors are slow.
 Spectrum Periodogram(std::span<const double> pressure_Pa, double sample_rate_Hz);
 
-enum class Window { kRectangular, kHann };
+// kBlackmanHarris: the minimum 4-term Blackman–Harris window (Harris 1978, Proc. IEEE 66(1),
+// Table I): main lobe ±4 bins, highest sidelobe −92 dB, for separating tones that stand far over
+// the broadband (acoustics/analysis.hpp); Hann's sidelobes (−31 dB, falling 18 dB per octave)
+// leak such a tone into the bins beside its main lobe.
+enum class Window { kRectangular, kHann, kBlackmanHarris };
 
 // Welch's method: segments of `segment_length` samples, overlapping by `overlap`, each multiplied
 // by the window, transformed, turned into Eq 4.6 bin powers normalised by Σw² instead of N so

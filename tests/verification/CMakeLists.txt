@@ -2,10 +2,11 @@
 tpn_add_gtest(NAME verification_acoustics
   SOURCES
     acoustics_parseval_test.cpp
+    acoustics_run_record_test.cpp
     acoustics_tone_test.cpp
     acoustics_tone_separation_test.cpp
     acoustics_white_noise_test.cpp
-  DEPS tpn::acoustics tpn::core
+  DEPS tpn::acoustics tpn::io tpn::core Eigen3::Eigen fmt::fmt
   LABELS verification)
 # Explicit dynamics of the whole quick tire: rigid spin (angular momentum), prescribed hub.
 tpn_add_gtest(NAME verification_explicit

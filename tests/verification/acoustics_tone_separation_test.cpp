@@ -1,6 +1,7 @@
 // Tones separated from the broadband (acoustics/tones.hpp): white noise, whose band levels are
 // known (σ²·bandwidth/(f_s/2)), under a tone and two harmonics 20 dB above it. Taking the tones
 // out must give back the noise's levels, and a tone alone must all but vanish.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +93,72 @@ TEST(ToneSeparation, ShortRecordLikeARunKeepsTheBroadbandWithinTwoDecibels) {
   // The overall 500–2500 Hz level: within 1 dB of the noise's (the tones add 13 dB to it).
   EXPECT_NEAR(with.band_limited_broadband_weighted_dB, alone.band_limited_weighted_dB, 1.0);
   EXPECT_GT(with.band_limited_weighted_dB - alone.band_limited_weighted_dB, 10.0);
+}
+
+TEST(ToneSeparation, AToneFortyDecibelsOverTheNoiseLeavesTheNoise) {
+  // The quick mesh's case: the element-passing tone at 70 km/h (223.4 Hz) and three harmonics,
+  // each 40 dB over the noise of the 250 Hz band, one revolution recorded (0.108 s, one 2048-sample
+  // segment at 24 kHz, 11.7 Hz bins, 19 bins between the tones). Without the tones, the overall
+  // unweighted 100–1000 Hz level must be the noise's within 1 dB (a band of ≥ 2 bins scatters by
+  // ±1.5 dB about its mean; the overall sums 77 bins): −0.54 dB. With Hann's sidelobes and its ±3
+  // bins, as before: +1.32 dB for these steady tones (printed). A rolling tire's tones, modulated
+  // by the rolling, leak further: that is tested on a run's record in acoustics_run_record_test.
+  const std::size_t n = static_cast<std::size_t>(0.108 * kFs);
+  const std::vector<double> noise = WhiteNoise(n, kSigma, 9u);
+  std::vector<double> p = noise;
+  constexpr double f0 = 223.4;
+  const double tone_Pa2 = 1e4 * NoiseBandPowerPa2(ThirdOctaveBands(250, 250).front());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double t = static_cast<double>(i) / kFs;
+    for (int k = 1; k <= 4; ++k)
+      p[i] += std::sqrt(2.0 * tone_Pa2) * std::sin(2.0 * std::numbers::pi * k * f0 * t + k);
+  }
+  AnalysisOptions o;
+  o.weighting = Weighting::kZ;
+  o.fmin_Hz = 100.0;
+  o.fmax_Hz = 1000.0;
+  const AnalysisResult alone = AnalysePressure(noise, kFs, o);
+  o.separated_tones_Hz = {f0, 2 * f0, 3 * f0, 4 * f0};
+  const AnalysisResult with = AnalysePressure(p, kFs, o);
+  EXPECT_TRUE(with.tones_separated);
+  EXPECT_NEAR(with.tone_spacing_bins, f0 / with.df_Hz, 1e-9);
+  AnalysisOptions hann = o;
+  hann.tone_window = Window::kHann;
+  hann.tone_half_width_bins = 3.0;
+  const AnalysisResult leaky = AnalysePressure(p, kFs, hann);
+  fmt::print(
+      "noise alone {:.2f} dB; without the tones: Blackman–Harris ±5 bins {:.2f}, Hann ±3 bins "
+      "{:.2f}; with them {:.2f}\n",
+      alone.overall_weighted_dB, with.overall_broadband_weighted_dB,
+      leaky.overall_broadband_weighted_dB, with.overall_weighted_dB);
+  EXPECT_NEAR(with.overall_broadband_weighted_dB, alone.overall_weighted_dB, 1.0);
+}
+
+TEST(ToneSeparation, TonesTooCloseForTheWindowAreSeparatedCoarselyAndSaySo) {
+  // Half a revolution (0.054 s, one 1024-sample segment, 23.4 Hz bins): 9.5 bins between the
+  // tones, fewer than the 2·5 + 2 that Blackman–Harris's main lobes need. The tones are then taken
+  // out of the Hann spectrum with ±3 bins, and the result says so.
+  const std::size_t n = static_cast<std::size_t>(0.054 * kFs);
+  std::vector<double> p = WhiteNoise(n, kSigma, 3u);
+  AddHarmonics(p, kFs, 223.4, 1.0);
+  AnalysisOptions o;
+  o.fmin_Hz = 100.0;
+  o.fmax_Hz = 1000.0;
+  o.separated_tones_Hz = {223.4, 2 * 223.4, 3 * 223.4};
+  const AnalysisResult r = AnalysePressure(p, kFs, o);
+  EXPECT_EQ(r.segment_length, 1024u);
+  EXPECT_NEAR(r.tone_spacing_bins, 223.4 / (kFs / 1024.0), 1e-9);
+  EXPECT_FALSE(r.tones_separated);
+  AnalysisOptions hann = o;
+  hann.tone_window = Window::kHann;
+  hann.tone_half_width_bins = 3.0;
+  hann.coarse_tone_half_width_bins = 1.0;  // unused: Hann's own ±3 bins fit between the tones
+  const AnalysisResult same = AnalysePressure(p, kFs, hann);
+  EXPECT_TRUE(same.tones_separated);
+  EXPECT_DOUBLE_EQ(same.overall_broadband_weighted_dB, r.overall_broadband_weighted_dB);
+  // Without tones there is nothing to separate.
+  o.separated_tones_Hz.clear();
+  EXPECT_TRUE(AnalysePressure(p, kFs, o).tones_separated);
 }
 
 TEST(ToneSeparation, ATonesAloneAllButVanish) {

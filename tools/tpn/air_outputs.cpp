@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "acoustics/probes.hpp"
@@ -56,6 +57,12 @@ acoustics::AnalysisOptions AnalysisOptionsOf(const core::Case& c,
   return ao;
 }
 
+// A record under 1.5 Welch segments has halves that share more than half their samples: their
+// difference is no measure of the record's trend, and none is reported.
+bool TellsHalvesApart(const acoustics::RecordHalves& halves) {
+  return halves.SharedFraction() <= 0.5;
+}
+
 }  // namespace
 
 std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
@@ -80,22 +87,45 @@ std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
 
 nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves) {
   if (!halves) return nullptr;
-  return {{"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
-          {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
-          {"change_dB", halves->BroadbandChange_dB()}};
+  nlohmann::ordered_json j = {
+      {"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
+      {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
+      {"shared_fraction", halves->SharedFraction()},
+      {"change_dB", nullptr}};
+  if (TellsHalvesApart(*halves)) j["change_dB"] = halves->BroadbandChange_dB();
+  return j;
 }
 
 void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
                         double threshold_dB) {
   for (std::size_t p = 0; p < halves.size() && p < r.probes.size(); ++p) {
-    if (!halves[p] || std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB) continue;
+    if (!halves[p] || !TellsHalvesApart(*halves[p]) ||
+        std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB)
+      continue;
     fmt::print(
         "note: {}: without the tones {:.1f} dB(A) over the recording's first half, {:.1f} over "
         "its second ({:+.1f} dB): the run has not settled, and its level depends on how long it "
         "is recorded (more run.settle_revolutions)\n",
         r.probes[p].name, halves[p]->first.overall_broadband_weighted_dB,
         halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB());
+  }
+}
+
+void PrintToneSeparationNote(const std::vector<acoustics::AnalysisResult>& analyses,
+                             int circumferential_divisions) {
+  const acoustics::AnalysisOptions defaults;
+  const double needed = 2.0 * defaults.tone_half_width_bins + 2.0;
+  for (const acoustics::AnalysisResult& a : analyses) {
+    if (a.tones_separated) continue;
+    fmt::print(
+        "note: an analysis segment holds {:.1f} element-passing periods, fewer than the {:.0f} "
+        "that separate the tones cleanly, so the levels without the tones still carry some of "
+        "their leakage. Record more revolutions (run.revolutions): a segment must last {:.2g} "
+        "of a revolution on this mesh, and the automatic segment is a third to all of the "
+        "record\n",
+        a.tone_spacing_bins, needed, needed / std::max(1, circumferential_divisions));
+    return;  // the same segments at every microphone
   }
 }
 

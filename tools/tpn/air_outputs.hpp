@@ -34,8 +34,10 @@ std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi
 std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
     const core::Case& c, const fsi::AirRunResult& r, const std::vector<MarkedTone>& tones = {});
 
-// summary.json's "settling" of one microphone: the level without the tones of each half and the
-// change, second − first (null when the halves could not be analysed).
+// summary.json's "settling" of one microphone: the level without the tones of each half, the
+// fraction of a half's samples the two share (a record under two Welch segments), and the
+// change, second − first (null when the halves share more than half their samples). null when
+// the halves could not be analysed.
 nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves);
 
 // A note for each microphone whose level without the tones moves by more than threshold_dB
@@ -44,6 +46,12 @@ nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>
 void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
                         double threshold_dB = 1.0);
+
+// A note when the tones could not be separated cleanly (acoustics::AnalysisResult::
+// tones_separated) at some microphone: how many tone periods a segment held, how many it needs,
+// and what part of a revolution that is on a mesh of `circumferential_divisions`.
+void PrintToneSeparationNote(const std::vector<acoustics::AnalysisResult>& analyses,
+                             int circumferential_divisions);
 
 // spectra.csv: microphone, band_Hz, power_Pa2, level_dB, level_dBA and, when tones are given,
 // level_dBA_without_tones (the band's broadband) and a column `artefact` naming the tones (e.g.

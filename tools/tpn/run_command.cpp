@@ -244,6 +244,11 @@ int RunRunCommand(const RunArgs& given) {
         // never counted as physics); equal to the above when there are none.
         {"overall_dBA_without_tones", analyses[p].overall_broadband_weighted_dB},
         {"overall_dBA_500_2500Hz_without_tones", analyses[p].band_limited_broadband_weighted_dB},
+        // Whether the segments held enough tone periods to separate the tones cleanly
+        // (acoustics::AnalysisOptions::tone_window); if not, the above carry their leakage.
+        {"tones_separated", analyses[p].tones_separated},
+        {"tone_periods_per_segment",
+         tones.empty() ? nullptr : nlohmann::ordered_json(analyses[p].tone_spacing_bins)},
         // The same over each half of the recording: a run that has not settled moves between them.
         {"settling", SettlingJson(halves[p])},
         {"spl_dB", analyses[p].spl_dB},
@@ -299,6 +304,7 @@ int RunRunCommand(const RunArgs& given) {
 
   PrintLevels(air, analyses, !tones.empty());
   PrintSettlingNotes(air, halves);
+  PrintToneSeparationNote(analyses, stations);
   if (!tones.empty())
     fmt::print(
         "\nelement passing at {:.0f} Hz and harmonics: a mesh artefact, marked in spectra.csv "

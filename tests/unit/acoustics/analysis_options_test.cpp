@@ -78,10 +78,66 @@ TEST(AnalyseHalves, ADecayingToneLosesWhatItsEnvelopeSays) {
   AnalysisOptions o;
   o.fmin_Hz = 100.0;
   o.fmax_Hz = 2500.0;
+  o.welch.segment_length = 1024;  // three segments a half, each shifted by T/2 from its pair
   const RecordHalves h = AnalyseHalves(p, fs, o);
   fmt::print("decaying tone: second half − first {:+.3f} dB (envelope: −8.686)\n",
              h.BroadbandChange_dB());
+  EXPECT_EQ(h.shared_samples, 0u);
   EXPECT_NEAR(h.BroadbandChange_dB(), -20.0 * std::log10(std::numbers::e), 0.3);
+}
+
+TEST(AnalyseHalves, AStrongToneIsTakenOutOfEachHalfAsOutOfTheWhole) {
+  // The quick mesh's case: a short record (0.3 s, 2048-sample segments at 20 kHz) whose
+  // element-passing tone (158 Hz and harmonics) stands 40 dB over white noise. Each half,
+  // analysed at the whole record's resolution, keeps the whole's unweighted 100–2500 Hz level
+  // without the tones within 1.2 dB (3σ of a one-segment Blackman–Harris estimate over ≈ 240
+  // bins). Analysed at its own resolution (1024 samples, 6.5 bins between the tones, too close
+  // for Blackman–Harris, so Hann's ±3 bins), a half counts the tones' leakage as broadband:
+  // printed, and checked to be more than 3 dB over.
+  const double fs = 20000.0;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 0.01);
+  std::vector<double> p(6000);
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    const double t = static_cast<double>(n) / fs;
+    p[n] = normal(rng);
+    for (int k = 1; k <= 6; ++k) p[n] += std::sin(2.0 * std::numbers::pi * 158.3 * k * t + k) / k;
+  }
+  AnalysisOptions o;
+  o.weighting = Weighting::kZ;
+  o.fmin_Hz = 100.0;
+  o.fmax_Hz = 2500.0;
+  for (int k = 1; k <= 6; ++k) o.separated_tones_Hz.push_back(158.3 * k);
+  const AnalysisResult whole = AnalysePressure(p, fs, o);
+  const RecordHalves h = AnalyseHalves(p, fs, o);
+  const AnalysisResult own = AnalysePressure(std::span<const double>(p).first(3000), fs, o);
+  fmt::print(
+      "tone over noise: whole {:.2f}, halves {:.2f} / {:.2f} dB without the tones; the first "
+      "half at its own resolution {:.2f}\n",
+      whole.overall_broadband_weighted_dB, h.first.overall_broadband_weighted_dB,
+      h.second.overall_broadband_weighted_dB, own.overall_broadband_weighted_dB);
+  EXPECT_EQ(h.first.segment_length, whole.segment_length);
+  EXPECT_TRUE(h.first.tones_separated);
+  EXPECT_NEAR(h.first.overall_broadband_weighted_dB, whole.overall_broadband_weighted_dB, 1.2);
+  EXPECT_NEAR(h.second.overall_broadband_weighted_dB, whole.overall_broadband_weighted_dB, 1.2);
+  EXPECT_FALSE(own.tones_separated);
+  EXPECT_GT(own.overall_broadband_weighted_dB - whole.overall_broadband_weighted_dB, 3.0);
+}
+
+TEST(AnalyseHalves, ARecordOfOneSegmentHasOverlappingHalves) {
+  // 1.2 segments: each half is one segment, the record's first and its last; they share
+  // 2·L − N samples.
+  std::vector<double> p(1229, 0.0);
+  for (std::size_t n = 0; n < p.size(); ++n) p[n] = std::sin(0.3 * static_cast<double>(n));
+  AnalysisOptions o;
+  o.fmin_Hz = 100.0;
+  o.fmax_Hz = 2500.0;
+  o.welch.segment_length = 1024;
+  const RecordHalves h = AnalyseHalves(p, 20000.0, o);
+  EXPECT_EQ(h.half_samples, 1024u);
+  EXPECT_EQ(h.shared_samples, 2u * 1024u - 1229u);
+  EXPECT_NEAR(h.SharedFraction(), 819.0 / 1024.0, 1e-12);
+  EXPECT_EQ(h.first.segments, 1u);
 }
 
 TEST(AnalyseHalves, StationaryNoiseKeepsItsLevel) {

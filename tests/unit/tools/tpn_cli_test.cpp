@@ -299,13 +299,22 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   EXPECT_LE(rear["overall_dBA_500_2500Hz_without_tones"].get<double>(),
             rear["overall_dBA_500_2500Hz"].get<double>() + 1e-9);
   // The recording's halves (acoustics::AnalyseHalves, tested on analytic records): written, and
-  // their change is second − first.
+  // their change is second − first, or null when this short recording's halves (one Welch segment
+  // each) share more than half their samples.
   ASSERT_TRUE(rear.contains("settling"));
-  ASSERT_TRUE(rear["settling"].is_object()) << rear["settling"].dump();
-  EXPECT_NEAR(rear["settling"]["change_dB"].get<double>(),
-              rear["settling"]["second_half_dBA_without_tones"].get<double>() -
-                  rear["settling"]["first_half_dBA_without_tones"].get<double>(),
-              1e-9);
+  const auto& settling = rear["settling"];
+  ASSERT_TRUE(settling.is_object()) << settling.dump();
+  const double shared = settling["shared_fraction"].get<double>();
+  EXPECT_GE(shared, 0.0);
+  EXPECT_LT(shared, 1.0);
+  if (shared <= 0.5) {
+    EXPECT_NEAR(settling["change_dB"].get<double>(),
+                settling["second_half_dBA_without_tones"].get<double>() -
+                    settling["first_half_dBA_without_tones"].get<double>(),
+                1e-9);
+  } else {
+    EXPECT_TRUE(settling["change_dB"].is_null()) << settling.dump();
+  }
   bool marked = false;
   while (std::getline(spectra, line))
     marked = marked || (line.rfind("cpx_rear," + band + ",", 0) == 0 &&
