@@ -25,16 +25,21 @@ function(tpn_add_module)
 endfunction()
 
 # tpn_add_gtest(NAME <name> SOURCES <files...> DEPS <targets...> [LABELS <labels...>]
-#               [PREFIX <prefix>])
+#               [PREFIX <prefix>] [RESOURCE_LOCK <name>])
 # One GoogleTest executable registered with ctest test by test (gtest_discover_tests); PREFIX goes
-# before each ctest name (e.g. "browser." so that `ctest -R browser` selects them).
+# before each ctest name (e.g. "browser." so that `ctest -R browser` selects them). RESOURCE_LOCK:
+# its tests never run at the same time (they share a folder).
 function(tpn_add_gtest)
-  cmake_parse_arguments(ARG "" "NAME;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;PREFIX;RESOURCE_LOCK" "SOURCES;DEPS;LABELS" ${ARGN})
+  set(lock "")
+  if(ARG_RESOURCE_LOCK)
+    set(lock RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
+  endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main tpn_build_flags)
   target_compile_definitions(${ARG_NAME} PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  TPN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   include(GoogleTest)
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}"
-                       PROPERTIES LABELS "${ARG_LABELS}")
+                       PROPERTIES LABELS "${ARG_LABELS}" ${lock})
 endfunction()

@@ -26,22 +26,24 @@ tpn_add_gtest(NAME validation_rolling
   DEPS tpn::contact tpn::structure tpn::pavement tpn::core fmt::fmt
   LABELS validation)
 
-# The coupled noise run vs the thesis's noise findings (contact vs in air, speed, friction), on
-# the quick preset (≈ 3 min: four rolling runs, three in air).
+# The coupled noise run vs the thesis's noise findings (contact vs in air, in air vs speed), on
+# the quick preset's air with 80 divisions (≈ 1.5 min: one rolling run, three in air).
 tpn_add_gtest(NAME validation_noise
   SOURCES
     noise_test.cpp
   DEPS tpn::fsi tpn::acoustics tpn::core fmt::fmt
   LABELS validation)
 
-# The Ch 6–7 trends from one `tpn study` on the quick preset (width, load, cornering, radius;
-# ≈ 2.5 min: five coupled runs).
+# The Ch 5–7 trends from one `tpn study` on the quick preset's air with 80 divisions (width, load,
+# cornering, radius, speed, friction, front/rear; ≈ 6 min: eight coupled runs, once per build —
+# the tests share its folder, one at a time).
 tpn_add_gtest(NAME validation_study_trends
   SOURCES
     study_trends_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/unit/tools/cli_harness.cpp
-  DEPS nlohmann_json::nlohmann_json fmt::fmt
-  LABELS validation)
+  DEPS tpn::io nlohmann_json::nlohmann_json fmt::fmt
+  LABELS validation
+  RESOURCE_LOCK validation_study_trends)
 target_include_directories(validation_study_trends PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/tools)
 target_compile_definitions(validation_study_trends PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
 add_dependencies(validation_study_trends tpn)

@@ -1,18 +1,14 @@
 // The coupled noise run against the thesis's noise findings (issue 6, "Validation"), on the quick
-// preset (24 × 21 shell, ≈ 30 000 air cells, band 100–1000 Hz), one-way coupled, 0.25 revolution
-// settled and 0.5 recorded: ≈ 30 s a rolling run, ≈ 10 s one in air.
-//
-// What the quick preset can and cannot say. Its 24 stations strike the road at N ω/2π ≈ 224 Hz
-// (70 km/h), and that element-passing tone and its harmonics (DESIGN.md §5 (e)) carry most of the
-// level at the microphones: 117.0 dB(A) at CPX rear, against the thesis's 88–91 dB(A). The tests
-// compare the levels without those tones (acoustics/tones.hpp: the artefact is never counted as
-// physics), and print both. Without them the quick mesh gives 86.4 dB(A), 20 dB above the
-// standard mesh's 65.9: what is left here is still mostly the coarse mesh's landing, not tire
-// noise. So each test checks only a direction the thesis reports, printing tpn's figure, the
-// thesis's and the measured range side by side. Where tpn goes the other way the test is
-// disabled, with the figures in its comment; the standard-preset figures are in the README and
-// the issue-6 note. The runs settle 0.5 revolution of the structure alone (the case default),
-// then 0.25 with the air, and record 0.5.
+// preset's air (≈ 30 000 cells, band 100–1000 Hz) with the thesis's 80 circumferential divisions
+// (§3.4.2) in place of the preset's 24, one-way coupled: 0.5 revolution of the structure alone,
+// 0.25 settled with the air, 1.0 recorded on the road (≈ 45 s), 0.25 + 0.5 in air (≈ 10 s).
+// Why 80 divisions and a whole revolution: with 24 the patch spans 1.1–2.1 elements and the
+// faceted tire hops from one to the next, and a half revolution is too short to take the
+// element-passing tones out cleanly (acoustics/analysis.hpp); the levels without the tones were
+// then the mesh's (tests/validation/study_trends_test.cpp says more). The tests compare the levels
+// without those tones (DESIGN.md §5 (e): the artefact is never counted as physics) and print
+// both. The trends over speed, load, width, friction, cornering and front/rear are checked in
+// tests/validation/study_trends_test.cpp.
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -41,6 +37,7 @@ core::Case QuickCase(double speed_kmh, double friction) {
       core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");
   c.operating.speed_m_s = speed_kmh / 3.6;
   c.operating.friction = friction;
+  c.mesh.circumferential_divisions = 80;  // the thesis's (§3.4.2); why: the header
   return c;
 }
 
@@ -60,6 +57,7 @@ AllLevels LevelsOf(const core::Case& c, const AirRunResult& air,
   AllLevels l;
   for (std::size_t p = 0; p < analyses.size(); ++p) {
     const acoustics::AnalysisResult& a = analyses[p];
+    EXPECT_TRUE(a.tones_separated) << air.probes[p].name << ": " << a.tone_spacing_bins;
     if (air.probes[p].name == "cpx_rear") {
       l.without_tones.rear_dBA = a.overall_broadband_weighted_dB;
       l.with_tones.rear_dBA = a.overall_weighted_dB;
@@ -80,7 +78,7 @@ const Levels& OnRoad(double speed_kmh, double friction) {
   const core::Case c = QuickCase(speed_kmh, friction);
   CoupledRunOptions o = CoupledRunOptionsFromCase(c);
   o.settle_revolutions = 0.25;
-  o.revolutions = 0.5;
+  o.revolutions = 1.0;  // a segment of ≥ 12 tone periods (acoustics/analysis.hpp)
   o.progress_interval_s = 1e9;
   const CoupledRunResult r = RunCoupled(c, o);
   const AllLevels l = LevelsOf(c, r.air,
@@ -114,7 +112,9 @@ const Levels& InAir(double speed_kmh) {
 
 TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   // Thesis Fig 4.26: with contact the leading and trailing edges are 27–30 dB louder than the
-  // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear.
+  // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear. tpn: 60.9
+  // against 35.6 dB(A), +25.3 dB (with 24 divisions and half a revolution: 83.1 against 35.9,
+  // +47.2, the tones' leakage and the tire's hopping).
   const double road = OnRoad(70, 0.7).rear_dBA, air = InAir(70).rear_dBA;
   fmt::print(
       "contact − in air at 70 km/h, CPX rear: tpn {:+.1f} dB | thesis +27…+30 dB (Fig 4.26)\n",
@@ -124,7 +124,7 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
 
 TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
   // Thesis Fig 4.18: rolling in air, ≈ +10 dB per +20 km/h. Checked: rising from 50 to 70 to
-  // 90 km/h at CPX rear.
+  // 90 km/h at CPX rear. tpn: 31.1 / 35.6 / 40.8 dB(A), +4.5 and +5.3 dB.
   const double l50 = InAir(50).rear_dBA, l70 = InAir(70).rear_dBA, l90 = InAir(90).rear_dBA;
   fmt::print(
       "in air, CPX rear: 50 / 70 / 90 km/h = {:.1f} / {:.1f} / {:.1f} dB(A); per +20 km/h tpn "
@@ -132,78 +132,6 @@ TEST(NoiseValidation, InAirTheLevelRisesWithSpeed) {
       l50, l70, l90, l70 - l50, l90 - l70);
   EXPECT_GT(l70, l50);  // rises (thesis/measured, see above); asserted: by any margin > 0 dB
   EXPECT_GT(l90, l70);
-}
-
-TEST(NoiseValidation, FrictionMakesTheRollingTireLouder) {
-  // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB).
-  // Checked: louder with friction at CPX rear. Without the element-passing tones the quick
-  // preset gives 86.4 against 81.9 dB(A), +4.5 dB (with the tones 117.0 against 115.7; before
-  // the structure settled alone, −2.1 dB without them and disabled). The thesis finds the
-  // friction in the band above 1200 Hz (§5.4), which the quick band (to 1000 Hz) does not
-  // reach: the direction holds here, the mechanism is checked on the standard preset (README).
-  const double with = OnRoad(70, 0.7).rear_dBA, without = OnRoad(70, 0.0).rear_dBA;
-  fmt::print(
-      "μ = 0.7 vs 0, 70 km/h, CPX rear: tpn {:.1f} vs {:.1f} dB(A) ({:+.1f} dB) | thesis 91 vs "
-      "87 dB(A) (+4 dB, §5.4)\n",
-      with, without, with - without);
-  EXPECT_GT(with, without);  // thesis +4 dB (§5.4); asserted: louder by any margin > 0 dB
-}
-
-TEST(NoiseValidation, DISABLED_WithFrictionTheTireIsLouderAheadThanBehind) {
-  // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Disabled: since the
-  // rolling start spins (contact/rolling.hpp, spinning_footprint), tpn on the quick preset
-  // without the element-passing tones gives CPX front 82.0 against rear 83.1 dB(A) at 70 km/h
-  // (−1.1 dB; +5.2 at 50 km/h, −1.3 at 90). Before, the start's centrifugal ring gave front
-  // 87.5, rear 86.4 (+1.1 dB) and the test passed; the direction is the coarse mesh's, either way.
-  const Levels& l = OnRoad(70, 0.7);
-  fmt::print(
-      "μ = 0.7, 70 km/h: CPX front {:.1f}, rear {:.1f} dB(A) | thesis: front louder "
-      "(Table 5.2)\n",
-      l.front_dBA, l.rear_dBA);
-  EXPECT_GT(l.front_dBA, l.rear_dBA);  // Table 5.2: front louder; asserted: any margin > 0 dB
-}
-
-// B of L = A + B log10 V by least squares over 50, 70 and 90 km/h.
-double SpeedSlope(double l50, double l70, double l90) {
-  const double x[3] = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
-  const double y[3] = {l50, l70, l90};
-  double mx = 0, my = 0;
-  for (int i = 0; i < 3; ++i) {
-    mx += x[i] / 3;
-    my += y[i] / 3;
-  }
-  double sxy = 0, sxx = 0;
-  for (int i = 0; i < 3; ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-  }
-  return sxy / sxx;
-}
-
-TEST(NoiseValidation, OnTheRoadTheLevelRisesWithSpeed) {
-  // Thesis Table 7.4 and every measurement of Table 2.1: the level rises with speed. Checked:
-  // rising from 50 to 70 to 90 km/h at CPX rear.
-  const double l50 = OnRoad(50, 0.7).rear_dBA, l70 = OnRoad(70, 0.7).rear_dBA,
-               l90 = OnRoad(90, 0.7).rear_dBA;
-  fmt::print(
-      "on the road, CPX rear: 50 / 70 / 90 km/h = {:.1f} / {:.1f} / {:.1f} dB(A); B = {:.1f} | "
-      "measured B = 27…46 (Table 2.1)\n",
-      l50, l70, l90, SpeedSlope(l50, l70, l90));
-  EXPECT_GT(l70, l50);  // rises (thesis/measured, see above); asserted: by any margin > 0 dB
-  EXPECT_GT(l90, l70);
-}
-
-TEST(NoiseValidation, OnTheRoadTheSpeedSlopeIsInTheMeasuredRange) {
-  // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8: 25–45).
-  // Without the element-passing tones the quick preset gives 77.1 / 83.1 / 88.3 dB(A) at
-  // 50 / 70 / 90 km/h, B = 43.9 (with them 108.1 / 117.4 / 119.4). Before the rolling start spun
-  // (contact/rolling.hpp, spinning_footprint) it gave 72.7 / 86.4 / 95.7, B = 90.4, and the test
-  // was disabled: the start's centrifugal ring, louder and less decayed the faster the tire,
-  // made most of the slope.
-  const double slope =
-      SpeedSlope(OnRoad(50, 0.7).rear_dBA, OnRoad(70, 0.7).rear_dBA, OnRoad(90, 0.7).rear_dBA);
-  EXPECT_GE(slope, 27.0);  // Table 2.1's measured range
-  EXPECT_LE(slope, 46.0);  // no tolerance beyond the measured range
 }
 
 }  // namespace

@@ -1,24 +1,41 @@
-// The trends of thesis Ch 6–7 from one `tpn study` on the quick preset (CI): at 70 km/h and
-// 3000 N (the quick case), the tire at 180 and 210 mm, at 1500 N, and cornering left at radii
-// 65 and 120 m; 0.5 revolution of the structure alone, 0.25 settled with the air, 0.5 recorded
-// (≈ 30 s a case, ≈ 2.5 min in all). Levels are CPX rear without the element-passing tones of
-// the mesh (DESIGN.md §5 (e)). Each test checks a direction the thesis and the measurements
-// report, printing tpn's figure beside theirs; where tpn goes the other way the test is disabled
-// with the figures in its comment.
-// Every test here is disabled today (the figures in each), so CI does not run the study.
-// What the quick preset cannot check: the load effect at 30 km/h (a 30 km/h case costs ≈ 1.5 min
-// here) and the high band (> 1200 Hz) against μ (the quick preset's band ends at 1000 Hz). The
-// speed slope B is checked in tests/validation/noise_test.cpp.
+// The trends of thesis Ch 5–7 from one `tpn study` on the quick preset (CI): at 70 km/h and 3000 N
+// (the quick case), the tire at 180 and 210 mm, at 1500 N, cornering left at radii 65 and 120 m,
+// at 50 and 90 km/h, and without friction; 0.5 revolution of the structure alone, 0.25 settled
+// with the air, 1.0 recorded (≈ 45 s a case, ≈ 6 min in all on 2 cores). Levels are CPX rear
+// (and front) without the element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks
+// a direction the thesis and the measurements report, printing tpn's figure beside theirs; where
+// tpn goes the other way the test is disabled with the figures in its comment.
+//
+// Two choices make these levels mean something, each measured (README, "What the quick levels
+// were"):
+// - 80 circumferential divisions (the thesis's, §3.4.2) in place of the quick preset's 24, on
+//   the quick air grid. With 24 the 1000 N patch spans 1.1 elements and the 3000 N patch 2.1: the
+//   faceted tire hops from element to element (F_z varies by 12–49 %), and the levels without the
+//   tones were the mesh's. With 80 it spans 3.7 and 6.1 (F_z varies by 6 and 3 %). The air
+//   dominates the cost: 49 s a run against 46 s with 24.
+// - one revolution recorded, so that a segment holds the 12 tone periods that the tones'
+//   separation needs (acoustics/analysis.hpp; with 0.5 revolution the levels carried the tones'
+//   leakage).
+// A level from one recorded revolution scatters by ≈ ±0.6 dB (three one-revolution stretches of
+// one run: 67.2 / 66.3 / 67.5 dB(A)); a difference under that is a direction not resolved.
+//
+// The study runs once per build: its folder is kept under the build tree with the tpn executable's
+// size and time, and every test after the first resumes it (all cases done) in a second. The
+// tests share it under a ctest RESOURCE_LOCK. What the quick preset cannot check: the load effect
+// at 30 km/h (a 30 km/h case costs ≈ 1.5 min here) and the high band (> 1200 Hz) against μ (the
+// quick preset's band ends at 1000 Hz).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_harness.hpp"
+#include "io/csv_table.hpp"
 
 namespace {
 
@@ -33,14 +50,18 @@ name = "trends"
 base_case = "{}"
 analysis = "run"
 preset = "quick"
+metrics = ["microphones.cpx_rear.overall_dBA_without_tones",
+           "microphones.cpx_front.overall_dBA_without_tones",
+           "microphones.cpx_rear.tones_separated"]
 
 [set]
+"mesh.circumferential_divisions" = 80
 "run.structure_settle_revolutions" = 0.5
 "run.settle_revolutions" = 0.25
-"run.revolutions" = 0.5
+"run.revolutions" = 1.0
 
-# Four designs that meet at the quick case (180 mm, 3000 N, straight): one case with the three
-# factors, so that each analysis sees only the cases that differ in its own factor.
+# Designs that meet at the quick case (180 mm, 3000 N, straight, 70 km/h, μ 0.7): one case with
+# their factors, so that each analysis sees only the cases that differ in its own factor.
 [[designs]]  # width (Table 7.3)
 [[designs.factors]]
 key = "tire.width_mm"
@@ -64,6 +85,16 @@ values = ["left"]
 key = "operating.turning_radius_m"
 values = [65.0, 120.0]
 
+[[designs]]  # speed (Table 7.1): the quick case is the 70 km/h point
+[[designs.factors]]
+key = "operating.speed_kmh"
+values = [50.0, 90.0]
+
+[[designs]]  # no friction (§5.4): the quick case is μ = 0.7
+[[designs.factors]]
+key = "operating.friction"
+values = [0.0]
+
 [[analyses]]
 type = "width"
 [[analyses]]
@@ -74,30 +105,58 @@ type = "cornering"
 type = "radius"
 )";
 
-// The study's figures of merit by analysis type, run once for all the tests.
-const nlohmann::json& Figures() {
-  static const nlohmann::json figures = [] {
-    const fs::path dir = fs::temp_directory_path() / "tpn_validation_study_trends";
-    fs::remove_all(dir);
+// The study's folder, kept for the build's tpn: emptied when the executable changes.
+fs::path StudyDirectory() {
+  const fs::path dir = fs::path(TPN_BINARY_DIR) / "validation_study_trends";
+  const fs::path tpn(TPN_EXECUTABLE);
+  const std::string stamp = fmt::format("{} {}\n", fs::file_size(tpn),
+                                        fs::last_write_time(tpn).time_since_epoch().count());
+  std::error_code none;
+  if (!fs::exists(dir / "tpn.stamp") || ReadFile(dir / "tpn.stamp") != stamp) {
+    fs::remove_all(dir, none);
     fs::create_directories(dir);
+    std::ofstream(dir / "tpn.stamp") << stamp;
+  }
+  return dir;
+}
+
+struct StudyResults {
+  nlohmann::json figures;  // figures of merit by analysis type
+  std::map<std::string, std::map<std::string, std::string>> cases;  // results.csv by case id
+};
+
+// results.csv as rows of named cells, by case id.
+std::map<std::string, std::map<std::string, std::string>> ReadResults(const fs::path& csv) {
+  const tpn::io::CsvTable table = tpn::io::ReadCsvTable(csv, "results.csv as tpn study writes it");
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  for (const auto& row : table.rows)
+    for (std::size_t i = 0; i < row.size(); ++i) rows[row.front()][table.header[i]] = row[i];
+  return rows;
+}
+
+// The study, run (or resumed) once per process for all the tests.
+const StudyResults& Study() {
+  static const StudyResults results = [] {
+    const fs::path dir = StudyDirectory();
     std::string study = kStudy;
     study.replace(study.find("{}"), 2, Source("data/cases/quick_70kmh.toml"));
     std::ofstream(dir / "trends.toml") << study;
     const CommandResult r = Tpn("study trends.toml --out out", dir);
     fmt::print("{}\n{}", r.out, r.err);
     EXPECT_EQ(r.status, 0);
+    StudyResults s;
     const auto summary = nlohmann::json::parse(ReadFile(dir / "out/study_summary.json"));
-    nlohmann::json by_type;
     for (const auto& a : summary["analyses"])
-      by_type[a["type"].get<std::string>()] = a["figures_of_merit"];
+      s.figures[a["type"].get<std::string>()] = a["figures_of_merit"];
     fmt::print("{}\n", ReadFile(dir / "out/results.csv"));
-    return by_type;
+    s.cases = ReadResults(dir / "out/results.csv");
+    return s;
   }();
-  return figures;
+  return results;
 }
 
 double Figure(const std::string& type, const std::string& name) {
-  const auto& f = Figures();
+  const auto& f = Study().figures;
   if (!f.contains(type) || !f[type].contains(name) || !f[type][name].is_number()) {
     ADD_FAILURE() << "no figure " << name << " from the " << type << " analysis";
     return NAN;
@@ -105,27 +164,51 @@ double Figure(const std::string& type, const std::string& name) {
   return f[type][name].get<double>();
 }
 
-TEST(StudyTrends, DISABLED_TheLevelDoesNotFallWithWidth) {
+// A metric of the case whose `factor` column (results.csv) reads `value`; the quick case is the
+// one that rolls "straight".
+double Level(const std::string& factor, const std::string& value, const std::string& metric) {
+  for (const auto& [id, row] : Study().cases) {
+    const auto cell = row.find(factor);
+    if (cell == row.end() || cell->second != value) continue;
+    return std::stod(row.at(metric));
+  }
+  ADD_FAILURE() << "no case with " << factor << " = " << value;
+  return NAN;
+}
+
+const std::string kRear = "microphones.cpx_rear.overall_dBA_without_tones";
+const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
+
+TEST(StudyTrends, EveryCaseSeparatedItsTones) {
+  // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
+  // case, so no level below carries their leakage.
+  ASSERT_EQ(Study().cases.size(), 8u);
+  for (const auto& [id, row] : Study().cases) {
+    EXPECT_EQ(row.at("ok"), "true") << id << ": " << row.at("message");
+    EXPECT_EQ(row.at("microphones.cpx_rear.tones_separated"), "1") << id;
+  }
+}
+
+TEST(StudyTrends, TheLevelDoesNotFallWithWidth) {
   // Thesis §7.5: +1.0 dB per 10 mm from 180 to 200 mm, +0.2 from 200 to 210; measured +0.3 dB per
-  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. Disabled: this study's short
-  // recording gives +0.50 dB per 10 mm (86.41 → 87.91 dB(A)), but the cases' own recording (0.5 +
-  // 0.5 + 1.0 revolutions, data/studies/width.toml on the quick preset) gives −1.71 dB per 10 mm
-  // (80.55 / 80.12 / 79.23 / 75.15 dB(A) at 180 / 190 / 200 / 210 mm): the quick level's trend
-  // with width depends on the recording, so it is no evidence either way.
+  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. tpn: +0.35 dB per 10 mm (60.87 →
+  // 61.91 dB(A) from 180 to 210 mm), about the scatter of a one-revolution level over 30 mm.
+  // With 24 divisions and 0.5 revolution it was +0.50 here and −1.71 on width.toml's longer
+  // recording: the mesh's, either way.
   const double per_10mm = Figure("width", "dB_per_10mm");
   fmt::print("width: {:+.2f} dB per 10 mm from 180 to 210 mm | thesis +1.0 / +0.2, measured +0.3\n",
              per_10mm);
   EXPECT_GE(per_10mm, -0.1);
 }
 
-TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
+TEST(StudyTrends, DoublingTheLoadAddsHalfToThreeDecibels) {
   // Thesis Table 7.5: +1.7 dB(A) from 1000 to 2000 N at 70 km/h; Table 7.6, measured: +0.7 … 2.5
-  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). Disabled:
-  // since the rolling start spins (contact/rolling.hpp, spinning_footprint) this study's short
-  // recording gives −1.75 dB per doubling; the cases' own recording (0.5 + 0.5 + 1.0 revolutions,
-  // data/studies/speed_load.toml, quick) gives +4.0 from 1000 to 3000 N at 70 km/h (73.9 → 80.3
-  // dB(A)), +3.0 at 30, +0.7 at 50 and −0.7 at 90. Before, the start's centrifugal ring gave
-  // +1.83 here and the test passed. On the quick mesh the load's effect follows the recording.
+  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). tpn:
+  // +2.54 dB (58.33 → 60.87 dB(A)). This holds at 70 km/h, not in general: speed_load.toml with
+  // the same mesh (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives −2.1 / −1.1 / +1.6 / −2.9 dB
+  // per doubling at 30 / 50 / 70 / 90 km/h (README). With 24 divisions it was −1.75 here (0.5
+  // revolution) and between −16.7 and +2.8 on speed_load.toml: the 1000 N patch spanned 1.1
+  // elements.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
   fmt::print(
       "load: {:+.2f} dB(A) per doubling (1500 → 3000 N, 70 km/h) | thesis +1.7 … 2.0, "
@@ -138,21 +221,73 @@ TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
 TEST(StudyTrends, DISABLED_CorneringIsLouderThanStraightRolling) {
   // Thesis §6.5 (Figs 6.14–6.16) and Ejsmont & Sandberg: cornering is louder than straight
   // rolling. Checked: the left cornering level (the mean over its two radii) at least 0.1 dB (the
-  // resolution levels are reported at) above straight. Disabled: tpn gives +0.02 dB. The model's
-  // cornering at zero slip angle is the pavement's curved path alone (§6.2), which moves F_y by
-  // 9–17 N; with the thesis's 3.5° slip angle (§6.4) F_y is ≈ 1570 N but the level falls: straight
-  // 86.41 → 86.32 dB(A), left at 65 m 85.09 (−3.5°) and 86.09 (+3.5°) (README, `tpn study`).
+  // resolution levels are reported at) above straight. Disabled: tpn gives −0.55 dB (60.41 and
+  // 60.24 at 65 and 120 m against 60.87 dB(A) straight), within the scatter of a one-revolution
+  // level. The model's cornering at zero slip angle is the pavement's curved path alone (§6.2),
+  // which moves F_y by 8–16 N; with the thesis's 3.5° slip angle (§6.4, 24 divisions) F_y was
+  // ≈ 1570 N and the level fell (README, `tpn study`).
   const double louder = Figure("cornering", "left_minus_straight");
   fmt::print("cornering: left minus straight {:+.2f} dB(A) at 70 km/h | thesis: louder\n", louder);
   EXPECT_GT(louder, 0.1);
 }
 
-TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
-  // Thesis §6.6.2, Fig 6.19: the level rises as the turning radius falls (65 → 120 m). Disabled:
-  // tpn gives −0.10 dB (65 m quieter than 120 m); see the cornering test above for why.
+TEST(StudyTrends, ASharperCurveIsLouder) {
+  // Thesis §6.6.2, Fig 6.19: the level rises as the turning radius falls (65 → 120 m). Checked:
+  // 65 m louder than 120 m. tpn: +0.17 dB (60.41 against 60.24 dB(A)), under the scatter of a
+  // one-revolution level (≈ ±0.6 dB): consistent with the thesis, not a resolved effect.
   const double sharper = Figure("radius", "sharpest_minus_widest_dB");
   fmt::print("radius: 65 m minus 120 m {:+.2f} dB(A) | thesis: sharper louder\n", sharper);
   EXPECT_GT(sharper, 0.0);
+}
+
+TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
+  // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8:
+  // 25–45), and they rise with speed (Table 7.4). Checked: rising from 50 to 70 to 90 km/h, and
+  // B by least squares over the three within 27…46. tpn: 58.85 / 60.87 / 66.72 dB(A), B = 29.9.
+  // With 24 divisions and 0.5 revolution (tests/validation/noise_test.cpp before) it was 77.1 /
+  // 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
+  const double x[3] = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
+  const double y[3] = {Level("speed_kmh", "50", kRear), Level("turning", "straight", kRear),
+                       Level("speed_kmh", "90", kRear)};
+  const double mx = (x[0] + x[1] + x[2]) / 3, my = (y[0] + y[1] + y[2]) / 3;
+  double sxy = 0, sxx = 0;
+  for (int k = 0; k < 3; ++k) {
+    sxy += (x[k] - mx) * (y[k] - my);
+    sxx += (x[k] - mx) * (x[k] - mx);
+  }
+  const double slope = sxy / sxx;
+  fmt::print(
+      "speed: 50 / 70 / 90 km/h = {:.2f} / {:.2f} / {:.2f} dB(A), B = {:.1f} | measured B = "
+      "27…46 (Table 2.1)\n",
+      y[0], y[1], y[2], slope);
+  EXPECT_GT(y[1], y[0]);
+  EXPECT_GT(y[2], y[1]);
+  EXPECT_GE(slope, 27.0);  // Table 2.1's measured range
+  EXPECT_LE(slope, 46.0);  // no tolerance beyond the measured range
+}
+
+TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
+  // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB), from
+  // the band above 1200 Hz. Checked: louder with friction at CPX rear. Disabled: tpn gives 60.87
+  // against 60.88 dB(A) (−0.01 dB): up to 1000 Hz, the quick band, friction changes nothing
+  // here; the band where the thesis finds it needs the standard preset. (With 24 divisions and
+  // 0.5 revolution it gave +3.3 dB: the tones' leakage, which friction changes — with the tones
+  // the two cases are 87.8 and 98.2 dB(A).)
+  const double with = Level("turning", "straight", kRear), without = Level("friction", "0", kRear);
+  fmt::print("friction: μ = 0.7 vs 0 at 70 km/h: {:.2f} vs {:.2f} dB(A) ({:+.2f}) | thesis +4\n",
+             with, without, with - without);
+  EXPECT_GT(with, without);
+}
+
+TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
+  // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
+  // above CPX rear at 70 km/h, μ = 0.7. tpn: 61.32 against 60.87 dB(A) (+0.45 dB), under the
+  // scatter of a one-revolution level: consistent with the thesis, not a resolved effect.
+  const double front = Level("turning", "straight", kFront);
+  const double rear = Level("turning", "straight", kRear);
+  fmt::print("front vs rear, μ = 0.7, 70 km/h: {:.2f} vs {:.2f} dB(A) | thesis: front louder\n",
+             front, rear);
+  EXPECT_GT(front, rear);
 }
 
 }  // namespace

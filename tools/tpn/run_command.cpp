@@ -45,6 +45,31 @@ struct RunArgs {
   std::string resume;         // DIR of a checkpoint.tpnck
 };
 
+// How many tread elements the rolling patch spans: its length over the element's length along the
+// tread, 2π r/N with r = V/ω the effective rolling radius.
+double ElementsAlongPatch(const core::Case& c, const fsi::CoupledRunResult& r) {
+  const double omega = r.rolling.mean_omega_rad_s;
+  if (!(omega > 0) || r.circumferential_divisions <= 0) return 0.0;
+  const double element_m =
+      2.0 * std::numbers::pi * (c.operating.speed_m_s / omega) / r.circumferential_divisions;
+  return r.rolling.footprint.footprints.front().patch.length_m / element_m;
+}
+
+// A patch of fewer than 3 elements gains or loses a third or more of its tread stations at each
+// element passing: the faceted tire hops from element to element (on the quick mesh F_z varies by
+// 33–49 % at 1000 N, 1.1 elements, against 12–40 % at 3000 N, 2.1 elements; 50–90 km/h), and what
+// the microphones hear of it is the mesh, not the tire.
+void PrintPatchResolutionNote(const core::Case& c, const fsi::CoupledRunResult& r) {
+  const double elements = ElementsAlongPatch(c, r);
+  if (elements >= 3.0) return;
+  fmt::print(
+      "note: the contact patch spans {:.1f} elements of the {}-division mesh (F_z varies by {:.0f} "
+      "%): the faceted tire hops from element to element, and the levels without the tones are "
+      "the mesh's more than the tire's; use more divisions (mesh.circumferential_divisions, or "
+      "--preset standard)\n",
+      elements, r.circumferential_divisions, 100.0 * r.rolling.fz_relative_fluctuation);
+}
+
 // The options that shape a run, kept in its checkpoint's labels so that --resume rebuilds the
 // same case and options; the thread count and the checkpoint interval may change on resume.
 std::vector<std::pair<std::string, std::string>> CheckpointLabels(const RunArgs& a) {
@@ -264,7 +289,8 @@ int RunRunCommand(const RunArgs& given) {
     j["footprint"] = {{"length_mm", 1e3 * f.patch.length_m},
                       {"width_mm", 1e3 * f.patch.width_m},
                       {"area_mm2", 1e6 * f.patch.area_m2},
-                      {"deflection_mm", 1e3 * f.deflection_m}};
+                      {"deflection_mm", 1e3 * f.deflection_m},
+                      {"elements_along_patch", ElementsAlongPatch(c, *coupled)}};
     j["forces"] = {{"mean_Fx_N", rolling.mean_force_N.x()},
                    {"mean_Fy_N", rolling.mean_force_N.y()},
                    {"mean_Fz_N", rolling.mean_force_N.z()},
@@ -305,6 +331,7 @@ int RunRunCommand(const RunArgs& given) {
   PrintLevels(air, analyses, !tones.empty());
   PrintSettlingNotes(air, halves);
   PrintToneSeparationNote(analyses, stations);
+  if (coupled) PrintPatchResolutionNote(c, *coupled);
   if (!tones.empty())
     fmt::print(
         "\nelement passing at {:.0f} Hz and harmonics: a mesh artefact, marked in spectra.csv "

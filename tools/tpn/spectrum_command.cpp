@@ -108,6 +108,8 @@ nlohmann::ordered_json Summary(const SpectrumArgs& a, const io::PressureRecord& 
                  {"overall_500_2500Hz_" + w + "_dB", r.band_limited_weighted_dB + offset_dB},
                  {"temperature_correction_dB", offset_dB}};
   if (!a.tones_Hz.empty()) {
+    j["levels"]["tones_separated"] = r.tones_separated;
+    j["levels"]["tone_spacing_bins"] = r.tone_spacing_bins;
     j["levels"]["overall_" + w + "_dB_without_tones"] = r.overall_broadband_weighted_dB + offset_dB;
     j["levels"]["overall_500_2500Hz_" + w + "_dB_without_tones"] =
         r.band_limited_broadband_weighted_dB + offset_dB;
@@ -197,6 +199,12 @@ int RunSpectrum(const SpectrumArgs& a) {
         "without the tones (--tones): overall {1:.1f} dB({0})   500–2500 Hz: {2:.1f} dB({0})\n", w,
         result.overall_broadband_weighted_dB + offset,
         result.band_limited_broadband_weighted_dB + offset);
+  if (!a.tones_Hz.empty() && !result.tones_separated)
+    fmt::print(
+        "note: the tones lie {:.1f} bins apart, fewer than the 12 that Blackman-Harris needs: "
+        "taken out of the Hann spectrum (±3 bins), so the levels without them still carry some "
+        "of their leakage; a longer record (or --welch-segment) separates them\n",
+        result.tone_spacing_bins);
   fmt::print("wrote {}/spectra.csv, summary.json{}\n", out.string(),
              a.plot ? ", spectrum.svg" : "");
   return 0;
@@ -238,9 +246,11 @@ Runner AddSpectrumCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--plot", a->plot, "Also write spectrum.svg");
   cmd->add_option("--tones", a->tones_Hz,
-                  "Known tones (Hz, comma-separated) to separate from the broadband: their\n"
-                  "lines (±3 bins) take the mean of the bins beside them, and the levels\n"
-                  "without them are printed too (e.g. a tire mesh's element-passing tones)")
+                  "Known tones (Hz, comma-separated) to separate from the broadband: in a\n"
+                  "Blackman-Harris spectrum of the same segments their lines (±5 bins) take\n"
+                  "the mean of the bins beside them (Hann and ±3 bins when the tones lie\n"
+                  "closer than 12 bins, with a note), and the levels without them are\n"
+                  "printed too (e.g. a tire mesh's element-passing tones)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
   cmd->footer(

@@ -315,6 +315,18 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   } else {
     EXPECT_TRUE(settling["change_dB"].is_null()) << settling.dump();
   }
+  // Whether the tones separated cleanly (acoustics/analysis.hpp): this 0.05-revolution recording
+  // holds too few tone periods a segment, and says so.
+  EXPECT_FALSE(rear["tones_separated"].get<bool>());
+  EXPECT_GT(rear["tone_periods_per_segment"].get<double>(), 0.0);
+  EXPECT_NE(one.out.find("element-passing periods"), std::string::npos) << one.out;
+  // The patch's length in tread elements, 2π (V/ω)/N each.
+  const auto& footprint = summary["footprint"];
+  const double element_mm = 2e3 * std::numbers::pi * summary["inputs"]["speed_kmh"].get<double>() /
+                            3.6 / summary["forces"]["mean_omega_rad_s"].get<double>() /
+                            summary["inputs"]["circumferential_divisions"].get<double>();
+  EXPECT_NEAR(footprint["elements_along_patch"].get<double>(),
+              footprint["length_mm"].get<double>() / element_mm, 1e-9);
   bool marked = false;
   while (std::getline(spectra, line))
     marked = marked || (line.rfind("cpx_rear," + band + ",", 0) == 0 &&
