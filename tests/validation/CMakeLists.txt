@@ -43,7 +43,8 @@ tpn_add_gtest(NAME validation_study_trends
     ${PROJECT_SOURCE_DIR}/tests/unit/tools/cli_harness.cpp
   DEPS tpn::io nlohmann_json::nlohmann_json fmt::fmt
   LABELS validation
-  RESOURCE_LOCK validation_study_trends)
+  RESOURCE_LOCK validation_study_trends
+  COST 300)
 target_include_directories(validation_study_trends PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/tools)
 target_compile_definitions(validation_study_trends PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
 add_dependencies(validation_study_trends tpn)
