@@ -45,7 +45,10 @@ std::vector<double> PeriodicHann(std::size_t length) {
 // Periodic minimum 4-term Blackman–Harris window (Harris 1978, Table I):
 // w_n = a0 − a1 cos x + a2 cos 2x − a3 cos 3x, x = 2πn/L.
 std::vector<double> PeriodicBlackmanHarris(std::size_t length) {
-  constexpr double a0 = 0.35875, a1 = 0.48829, a2 = 0.14128, a3 = 0.01168;
+  constexpr double a0 = 0.35875;
+  constexpr double a1 = 0.48829;
+  constexpr double a2 = 0.14128;
+  constexpr double a3 = 0.01168;
   std::vector<double> w(length);
   const double step = 2.0 * std::numbers::pi / static_cast<double>(length);
   for (std::size_t n = 0; n < length; ++n) {

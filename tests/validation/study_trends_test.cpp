@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -107,7 +108,7 @@ type = "radius"
 
 // The study's folder, kept for the build's tpn: emptied when the executable changes.
 fs::path StudyDirectory() {
-  const fs::path dir = fs::path(TPN_BINARY_DIR) / "validation_study_trends";
+  fs::path dir = fs::path(TPN_BINARY_DIR) / "validation_study_trends";
   const fs::path tpn(TPN_EXECUTABLE);
   const std::string stamp = fmt::format("{} {}\n", fs::file_size(tpn),
                                         fs::last_write_time(tpn).time_since_epoch().count());
@@ -182,7 +183,7 @@ const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
 TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
   // case, so no level below carries their leakage.
-  ASSERT_EQ(Study().cases.size(), 8u);
+  ASSERT_EQ(Study().cases.size(), 8U);
   for (const auto& [id, row] : Study().cases) {
     EXPECT_EQ(row.at("ok"), "true") << id << ": " << row.at("message");
     EXPECT_EQ(row.at("microphones.cpx_rear.tones_separated"), "1") << id;
@@ -246,12 +247,15 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   // B by least squares over the three within 27…46. tpn: 58.85 / 60.87 / 66.72 dB(A), B = 29.9.
   // With 24 divisions and 0.5 revolution (tests/validation/noise_test.cpp before) it was 77.1 /
   // 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
-  const double x[3] = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
-  const double y[3] = {Level("speed_kmh", "50", kRear), Level("turning", "straight", kRear),
-                       Level("speed_kmh", "90", kRear)};
-  const double mx = (x[0] + x[1] + x[2]) / 3, my = (y[0] + y[1] + y[2]) / 3;
-  double sxy = 0, sxx = 0;
-  for (int k = 0; k < 3; ++k) {
+  const std::array<double, 3> x = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
+  const std::array<double, 3> y = {Level("speed_kmh", "50", kRear),
+                                   Level("turning", "straight", kRear),
+                                   Level("speed_kmh", "90", kRear)};
+  const double mx = (x[0] + x[1] + x[2]) / 3;
+  const double my = (y[0] + y[1] + y[2]) / 3;
+  double sxy = 0;
+  double sxx = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
     sxy += (x[k] - mx) * (y[k] - my);
     sxx += (x[k] - mx) * (x[k] - mx);
   }
@@ -273,7 +277,8 @@ TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
   // here; the band where the thesis finds it needs the standard preset. (With 24 divisions and
   // 0.5 revolution it gave +3.3 dB: the tones' leakage, which friction changes — with the tones
   // the two cases are 87.8 and 98.2 dB(A).)
-  const double with = Level("turning", "straight", kRear), without = Level("friction", "0", kRear);
+  const double with = Level("turning", "straight", kRear);
+  const double without = Level("friction", "0", kRear);
   fmt::print("friction: μ = 0.7 vs 0 at 70 km/h: {:.2f} vs {:.2f} dB(A) ({:+.2f}) | thesis +4\n",
              with, without, with - without);
   EXPECT_GT(with, without);

@@ -57,14 +57,14 @@ AnalysisResult Part(const Record& r, double fraction, const AnalysisOptions& o) 
 // frequency (one sine and one cosine each).
 std::vector<double> WithoutFittedHarmonics(const Record& r, double f0_Hz) {
   const auto n = static_cast<Eigen::Index>(r.pressure_Pa.size());
-  const int harmonics = static_cast<int>(0.5 * r.sample_rate_Hz / f0_Hz);
+  const auto harmonics = static_cast<Eigen::Index>(0.5 * r.sample_rate_Hz / f0_Hz);
   Eigen::MatrixXd a(n, 1 + 2 * harmonics);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double phase = 2.0 * std::numbers::pi * f0_Hz * static_cast<double>(i) / r.sample_rate_Hz;
     a(i, 0) = 1.0;
-    for (int k = 1; k <= harmonics; ++k) {
-      a(i, 2 * k - 1) = std::cos(k * phase);
-      a(i, 2 * k) = std::sin(k * phase);
+    for (Eigen::Index k = 1; k <= harmonics; ++k) {
+      a(i, 2 * k - 1) = std::cos(static_cast<double>(k) * phase);
+      a(i, 2 * k) = std::sin(static_cast<double>(k) * phase);
     }
   }
   const Eigen::Map<const Eigen::VectorXd> p(r.pressure_Pa.data(), n);
@@ -87,7 +87,8 @@ TEST(RunRecordTones, TheLevelWithoutTheTonesDoesNotDependOnTheRecordLength) {
   AnalysisOptions hann = o;
   hann.tone_window = Window::kHann;
   hann.tone_half_width_bins = 3.0;
-  std::vector<double> levels, hann_levels;
+  std::vector<double> levels;
+  std::vector<double> hann_levels;
   for (const double fraction : {1.0, 0.5, 1.0 / 3.0}) {
     const AnalysisResult a = Part(r, fraction, o);
     EXPECT_TRUE(a.tones_separated) << fraction;
