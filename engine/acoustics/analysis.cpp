@@ -55,6 +55,10 @@ double ToneSpacingBins(std::vector<double> tones_Hz, double df_Hz, double nyquis
 
 }  // namespace
 
+double RequiredToneSpacingBins(const AnalysisOptions& options) {
+  return 2.0 * options.tone_half_width_bins + 2.0;
+}
+
 bool AnalysisOptions::IsValid(std::string* why) const {
   return detail::ReportCheck(detail::CheckAnalysisOptions(*this), why);
 }
@@ -72,7 +76,7 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
   const std::vector<double> powers = BandPowersPa2(spectrum, bands);
   const double spacing_bins =
       ToneSpacingBins(options.separated_tones_Hz, spectrum.df_Hz, 0.5 * sample_rate_Hz);
-  const bool separable = spacing_bins >= 2.0 * options.tone_half_width_bins + 2.0;
+  const bool separable = spacing_bins >= RequiredToneSpacingBins(options);
   std::vector<double> broadband = powers;
   if (!options.separated_tones_Hz.empty() && separable) {
     WelchOptions tone_welch = options.welch;

@@ -77,6 +77,11 @@ struct AnalysisResult {
   std::size_t samples_used = 0;
 };
 
+// The closest spacing, in bins, that the tones need to be separated under options.tone_window:
+// their main lobes (±tone_half_width_bins each) and a bin of flank between them,
+// 2·tone_half_width_bins + 2 (12 with the defaults).
+double RequiredToneSpacingBins(const AnalysisOptions& options);
+
 // Welch spectrum → bands → levels, with and without the separated tones. Throws core::InputError
 // for invalid options or a record too short for one segment (the caller adds the file name).
 AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sample_rate_Hz,
@@ -101,6 +106,8 @@ struct RecordHalves {
   [[nodiscard]] double SharedFraction() const {
     return half_samples == 0 ? 0.0 : double(shared_samples) / double(half_samples);
   }
+  // Whether the halves tell the record's trend: they share at most half their samples.
+  [[nodiscard]] bool TellsApart() const { return SharedFraction() <= 0.5; }
   // second − first, dB: of the overall weighted level without the separated tones.
   [[nodiscard]] double BroadbandChange_dB() const {
     return second.overall_broadband_weighted_dB - first.overall_broadband_weighted_dB;

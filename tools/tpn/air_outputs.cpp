@@ -57,12 +57,6 @@ acoustics::AnalysisOptions AnalysisOptionsOf(const core::Case& c,
   return ao;
 }
 
-// A record under 1.5 Welch segments has halves that share more than half their samples: their
-// difference is no measure of the record's trend, and none is reported.
-bool TellsHalvesApart(const acoustics::RecordHalves& halves) {
-  return halves.SharedFraction() <= 0.5;
-}
-
 }  // namespace
 
 std::vector<acoustics::AnalysisResult> AnalyseAir(const core::Case& c, const fsi::AirRunResult& r,
@@ -92,7 +86,7 @@ nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>
       {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
       {"shared_fraction", halves->SharedFraction()},
       {"change_dB", nullptr}};
-  if (TellsHalvesApart(*halves)) j["change_dB"] = halves->BroadbandChange_dB();
+  if (halves->TellsApart()) j["change_dB"] = halves->BroadbandChange_dB();
   return j;
 }
 
@@ -100,7 +94,7 @@ void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
                         double threshold_dB) {
   for (std::size_t p = 0; p < halves.size() && p < r.probes.size(); ++p) {
-    if (!halves[p] || !TellsHalvesApart(*halves[p]) ||
+    if (!halves[p] || !halves[p]->TellsApart() ||
         std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB)
       continue;
     fmt::print(
@@ -114,8 +108,8 @@ void PrintSettlingNotes(const fsi::AirRunResult& r,
 
 void PrintToneSeparationNote(const std::vector<acoustics::AnalysisResult>& analyses,
                              int circumferential_divisions) {
-  const acoustics::AnalysisOptions defaults;
-  const double needed = 2.0 * defaults.tone_half_width_bins + 2.0;
+  // tpn run separates the tones with the default tone options (AnalysisOptionsOf).
+  const double needed = acoustics::RequiredToneSpacingBins(acoustics::AnalysisOptions{});
   for (const acoustics::AnalysisResult& a : analyses) {
     if (a.tones_separated) continue;
     fmt::print(

@@ -201,10 +201,11 @@ int RunSpectrum(const SpectrumArgs& a) {
         result.band_limited_broadband_weighted_dB + offset);
   if (!a.tones_Hz.empty() && !result.tones_separated)
     fmt::print(
-        "note: the tones lie {:.1f} bins apart, fewer than the 12 that Blackman-Harris needs: "
-        "taken out of the Hann spectrum (±3 bins), so the levels without them still carry some "
-        "of their leakage; a longer record (or --welch-segment) separates them\n",
-        result.tone_spacing_bins);
+        "note: the tones lie {:.1f} bins apart, fewer than the {:.0f} that Blackman-Harris "
+        "needs: taken out of the Hann spectrum (±{:g} bins), so the levels without them still "
+        "carry some of their leakage; a longer record (or --welch-segment) separates them\n",
+        result.tone_spacing_bins, acoustics::RequiredToneSpacingBins(options),
+        options.coarse_tone_half_width_bins);
   fmt::print("wrote {}/spectra.csv, summary.json{}\n", out.string(),
              a.plot ? ", spectrum.svg" : "");
   return 0;
