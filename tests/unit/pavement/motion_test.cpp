@@ -1,9 +1,11 @@
 // Pavement motion in the axle frame (thesis §6.2): the contact-point velocity of every kind, the
 // turning field as a rigid rotation about O′, frame round trips, pose against velocity, mirror
-// symmetry of left and right turns, and the case mapping.
+// symmetry of left and right turns, the case mapping, and the sign of the cornering cases' slip.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -165,6 +167,25 @@ TEST(PavementMotion, FromCaseTakesKindSpeedRadiusAndSlip) {
   EXPECT_EQ(MotionFromCase(op).kind, MotionKind::kLeftTurn);
   op.turning = core::Turning::kStraight;
   EXPECT_EQ(MotionFromCase(op).kind, MotionKind::kStraight);
+}
+
+TEST(PavementMotion, TheCorneringCasesSlipTowardsTheTurningCentre) {
+  // A tire on a curve needs the road's lateral force towards the turning centre (the centripetal
+  // force). Under the patch the road drags the tread sideways with its own lateral velocity
+  // (−V sin α at the patch centre), so friction pushes the tire that way: the thesis's cornering
+  // cases (data/cases/cornering_*, §6.4's 3.5°) must have it on the side of the centre.
+  const std::filesystem::path cases = std::filesystem::path(TPN_SOURCE_DIR) / "data/cases";
+  for (const std::string speed : {"50", "70"}) {
+    for (const std::string turn : {"left", "right"}) {
+      const std::string file = "cornering_" + speed + "kmh_" + turn + ".toml";
+      const PavementMotion m = MotionFromCase(core::LoadCase(cases / file).operating);
+      const Eigen::Vector3d patch_centre(0.0, 0.0, m.height_m);
+      const double road_lateral_m_s = VelocityAt(m, patch_centre, 0.0).y();
+      EXPECT_NEAR(std::abs(m.slip_angle_rad), 3.5 * kDegToRad, 1e-12) << file;  // §6.4
+      EXPECT_GT(road_lateral_m_s * TurningCentre_m(m).y(), 0.0) << file;
+      EXPECT_NEAR(road_lateral_m_s, -m.speed_m_s * std::sin(m.slip_angle_rad), 1e-9) << file;
+    }
+  }
 }
 
 }  // namespace
