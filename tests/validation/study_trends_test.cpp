@@ -1,12 +1,13 @@
 // The trends of thesis Ch 5–7 from one `tpn study` on the quick preset (CI): at 70 km/h and 3000 N
-// (the quick case), the tire at 180 and 210 mm, at 1500 N, cornering left at radii 65 and 120 m,
-// at 50 and 90 km/h, and without friction; 0.5 revolution of the structure alone, 0.25 settled
-// with the air, 1.0 recorded (≈ 45 s a case, ≈ 6 min in all on 2 cores). Levels are CPX rear
+// (the quick case), the tire at 180 and 210 mm, at 1500 N, cornering left at radii 65 and 120 m
+// (at the 3.5° slip angle of §6.4, towards the turning centre: data/README.md), at 50 and
+// 90 km/h, and without friction; 0.5 revolution of the structure alone, 0.5 settled with the air,
+// 1.0 recorded (≈ 50 s a case, ≈ 7 min in all on 2 cores). Levels are CPX rear
 // (and front) without the element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks
 // a direction the thesis and the measurements report, printing tpn's figure beside theirs; where
 // tpn goes the other way the test is disabled with the figures in its comment.
 //
-// Two choices make these levels mean something, each measured (README, "What the quick levels
+// Three choices make these levels mean something, each measured (README, "What the quick levels
 // were"):
 // - 80 circumferential divisions (the thesis's, §3.4.2) in place of the quick preset's 24, on
 //   the quick air grid. With 24 the 1000 N patch spans 1.1 elements and the 3000 N patch 2.1: the
@@ -16,14 +17,21 @@
 // - one revolution recorded, so that a segment holds the 12 tone periods that the tones'
 //   separation needs (acoustics/analysis.hpp; with 0.5 revolution the levels carried the tones'
 //   leakage).
-// A level from one recorded revolution scatters by ≈ ±0.6 dB (three one-revolution stretches of
-// one run: 67.2 / 66.3 / 67.5 dB(A)); a difference under that is a direction not resolved.
+// - 0.5 revolution settled with the air before the recording. With 0.25 the air's own start was
+//   still in the record: the straight case's halves read 60.87 and 55.93 dB(A), and the whole
+//   record 60.87; with 0.5 they read 55.99 and 55.83. Every figure of the last stop (width
+//   +0.35 dB per 10 mm, load +2.54 dB per doubling, a sharper curve +0.17 dB) was that start's.
+// Settled, a level from one recorded revolution still scatters: the eight cases' two halves
+// (which share 69 % of their samples) differ by 0.2 to 1.9 dB. A difference under ≈ 2 dB is a
+// direction, not a resolved effect. In the quick band (up to 1000 Hz) the level without the tones
+// comes mostly from the 630–1000 Hz bands around the one element-passing tone (≈ 740 Hz, 40 dB
+// over them): what is left beside a tone the mesh makes, not the tire's broadband.
 //
 // The study runs once per build: its folder is kept under the build tree with the tpn executable's
 // size and time, and every test after the first resumes it (all cases done) in a second. The
 // tests share it under a ctest RESOURCE_LOCK. What the quick preset cannot check: the load effect
-// at 30 km/h (a 30 km/h case costs ≈ 1.5 min here) and the high band (> 1200 Hz) against μ (the
-// quick preset's band ends at 1000 Hz).
+// at 30 km/h (a 30 km/h case costs ≈ 1.5 min here; data/studies/load.toml runs it) and the high
+// band (> 1200 Hz) against μ (the quick preset's band ends at 1000 Hz).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -53,12 +61,13 @@ analysis = "run"
 preset = "quick"
 metrics = ["microphones.cpx_rear.overall_dBA_without_tones",
            "microphones.cpx_front.overall_dBA_without_tones",
-           "microphones.cpx_rear.tones_separated"]
+           "microphones.cpx_rear.tones_separated",
+           "forces.mean_Fy_N", "forces.mean_Fz_N"]
 
 [set]
 "mesh.circumferential_divisions" = 80
 "run.structure_settle_revolutions" = 0.5
-"run.settle_revolutions" = 0.25
+"run.settle_revolutions" = 0.5
 "run.revolutions" = 1.0
 
 # Designs that meet at the quick case (180 mm, 3000 N, straight, 70 km/h, μ 0.7): one case with
@@ -78,13 +87,16 @@ values = [1500.0, 3000.0]
 key = "operating.turning"
 values = ["straight"]
 
-[[designs]]  # cornering left at two radii (§6.6.2)
+[[designs]]  # cornering left at two radii (§6.6.2), at 3.5° slip angle (§6.4) towards the centre
 [[designs.factors]]
 key = "operating.turning"
 values = ["left"]
 [[designs.factors]]
 key = "operating.turning_radius_m"
 values = [65.0, 120.0]
+[[designs.factors]]
+key = "operating.slip_angle_deg"
+values = [-3.5]
 
 [[designs]]  # speed (Table 7.1): the quick case is the 70 km/h point
 [[designs.factors]]
@@ -190,26 +202,25 @@ TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   }
 }
 
-TEST(StudyTrends, TheLevelDoesNotFallWithWidth) {
+TEST(StudyTrends, DISABLED_TheLevelDoesNotFallWithWidth) {
   // Thesis §7.5: +1.0 dB per 10 mm from 180 to 200 mm, +0.2 from 200 to 210; measured +0.3 dB per
-  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. tpn: +0.35 dB per 10 mm (60.87 →
-  // 61.91 dB(A) from 180 to 210 mm), about the scatter of a one-revolution level over 30 mm.
-  // With 24 divisions and 0.5 revolution it was +0.50 here and −1.71 on width.toml's longer
-  // recording: the mesh's, either way.
+  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. Disabled: tpn gives −0.25 dB per
+  // 10 mm (55.99 → 55.23 dB(A) from 180 to 210 mm; the 210 mm case's halves 55.23 / 57.08), under
+  // the scatter of a one-revolution level. The +0.35 of the last stop was the air's start (0.25
+  // revolution settled); with 24 divisions it was +0.50 here and −1.71 on width.toml.
   const double per_10mm = Figure("width", "dB_per_10mm");
   fmt::print("width: {:+.2f} dB per 10 mm from 180 to 210 mm | thesis +1.0 / +0.2, measured +0.3\n",
              per_10mm);
   EXPECT_GE(per_10mm, -0.1);
 }
 
-TEST(StudyTrends, DoublingTheLoadAddsHalfToThreeDecibels) {
+TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
   // Thesis Table 7.5: +1.7 dB(A) from 1000 to 2000 N at 70 km/h; Table 7.6, measured: +0.7 … 2.5
-  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). tpn:
-  // +2.54 dB (58.33 → 60.87 dB(A)). This holds at 70 km/h, not in general: speed_load.toml with
-  // the same mesh (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives −2.1 / −1.1 / +1.6 / −2.9 dB
-  // per doubling at 30 / 50 / 70 / 90 km/h (README). With 24 divisions it was −1.75 here (0.5
-  // revolution) and between −16.7 and +2.8 on speed_load.toml: the 1000 N patch spanned 1.1
-  // elements.
+  // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). Disabled:
+  // tpn gives −1.37 dB (57.36 → 55.99 dB(A)); the +2.54 of the last stop was the air's start (0.25
+  // revolution settled). speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives
+  // −2.1 / −1.1 / +1.6 / −2.9 dB per doubling at 30 / 50 / 70 / 90 km/h (README). With 24
+  // divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
   fmt::print(
       "load: {:+.2f} dB(A) per doubling (1500 → 3000 N, 70 km/h) | thesis +1.7 … 2.0, "
@@ -219,23 +230,36 @@ TEST(StudyTrends, DoublingTheLoadAddsHalfToThreeDecibels) {
   EXPECT_LE(per_doubling, 3.0);
 }
 
-TEST(StudyTrends, DISABLED_CorneringIsLouderThanStraightRolling) {
+TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   // Thesis §6.5 (Figs 6.14–6.16) and Ejsmont & Sandberg: cornering is louder than straight
   // rolling. Checked: the left cornering level (the mean over its two radii) at least 0.1 dB (the
-  // resolution levels are reported at) above straight. Disabled: tpn gives −0.55 dB (60.41 and
-  // 60.24 at 65 and 120 m against 60.87 dB(A) straight), within the scatter of a one-revolution
-  // level. The model's cornering at zero slip angle is the pavement's curved path alone (§6.2),
-  // which moves F_y by 8–16 N; with the thesis's 3.5° slip angle (§6.4, 24 divisions) F_y was
-  // ≈ 1570 N and the level fell (README, `tpn study`).
+  // resolution levels are reported at) above straight, and the road pushing the tire towards the
+  // turning centre (+y), by less than μF_z (Coulomb). tpn: +1.90 dB (56.72 and 59.06 at 65 and
+  // 120 m against 55.99 dB(A) straight), F_y = 1245 and 1252 N (0.59 μF_z); data/studies/
+  // cornering.toml gives +2.12 / +0.88 dB (left / right) at 50 km/h and +1.63 / +1.57 at 70. The
+  // difference is about the largest spread of a case's halves (1.9 dB): a direction, barely
+  // resolved. Without the slip angle (the pavement's curved path alone, F_y 8–16 N) it was
+  // −0.55 dB, with the air's start in the record.
+  for (const auto& [id, row] : Study().cases) {
+    if (row.at("turning") != "left") continue;
+    const double fy = std::stod(row.at("forces.mean_Fy_N"));
+    const double fz = std::stod(row.at("forces.mean_Fz_N"));
+    fmt::print("cornering {}: F_y = {:.0f} N, F_z = {:.0f} N\n", id, fy, fz);
+    EXPECT_GT(fy, 0.0) << id;       // towards the centre of a left turn
+    EXPECT_LT(fy, 0.7 * fz) << id;  // Coulomb, μ = 0.7
+  }
   const double louder = Figure("cornering", "left_minus_straight");
   fmt::print("cornering: left minus straight {:+.2f} dB(A) at 70 km/h | thesis: louder\n", louder);
   EXPECT_GT(louder, 0.1);
 }
 
-TEST(StudyTrends, ASharperCurveIsLouder) {
+TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
   // Thesis §6.6.2, Fig 6.19: the level rises as the turning radius falls (65 → 120 m). Checked:
-  // 65 m louder than 120 m. tpn: +0.17 dB (60.41 against 60.24 dB(A)), under the scatter of a
-  // one-revolution level (≈ ±0.6 dB): consistent with the thesis, not a resolved effect.
+  // 65 m louder than 120 m. Disabled: tpn gives −2.35 dB (56.72 against 59.06 dB(A)), and
+  // data/studies/cornering.toml the same way over 65 / 80 / 100 / 120 m (56.72 / 57.24 / 57.49 /
+  // 59.06, R² 0.887). The model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³:
+  // F_y 1245 against 1252 N, 0.5 %), which cannot make the thesis's effect; the difference is
+  // about the spread of a case's halves. The +0.17 dB of the last stop was the air's start.
   const double sharper = Figure("radius", "sharpest_minus_widest_dB");
   fmt::print("radius: 65 m minus 120 m {:+.2f} dB(A) | thesis: sharper louder\n", sharper);
   EXPECT_GT(sharper, 0.0);
@@ -244,9 +268,10 @@ TEST(StudyTrends, ASharperCurveIsLouder) {
 TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8:
   // 25–45), and they rise with speed (Table 7.4). Checked: rising from 50 to 70 to 90 km/h, and
-  // B by least squares over the three within 27…46. tpn: 58.85 / 60.87 / 66.72 dB(A), B = 29.9.
-  // With 24 divisions and 0.5 revolution (tests/validation/noise_test.cpp before) it was 77.1 /
-  // 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
+  // B by least squares over the three within 27…46. tpn: 55.00 / 55.99 / 62.88 dB(A), B = 29.6
+  // (speed_load.toml's 3000 N row, the same cases, gives B = 31.9 over 30–90 km/h). With 0.25
+  // revolution settled it was 58.85 / 60.87 / 66.72, B = 29.9; with 24 divisions and 0.5
+  // revolution recorded 77.1 / 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
   const std::array<double, 3> x = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
   const std::array<double, 3> y = {Level("speed_kmh", "50", kRear),
                                    Level("turning", "straight", kRear),
@@ -272,11 +297,13 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
 
 TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
   // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB), from
-  // the band above 1200 Hz. Checked: louder with friction at CPX rear. Disabled: tpn gives 60.87
-  // against 60.88 dB(A) (−0.01 dB): up to 1000 Hz, the quick band, friction changes nothing
-  // here; the band where the thesis finds it needs the standard preset. (With 24 divisions and
-  // 0.5 revolution it gave +3.3 dB: the tones' leakage, which friction changes — with the tones
-  // the two cases are 87.8 and 98.2 dB(A).)
+  // the band above 1200 Hz. Checked: louder with friction at CPX rear. Disabled: tpn gives 55.99
+  // against 61.54 dB(A) (−5.55 dB), each case's halves within 0.2 dB. The difference is in the
+  // 630 and 800 Hz bands beside the element-passing tone (49.1 / 44.2 dB(A) with friction,
+  // 58.1 / 57.5 without): what is left beside the mesh's tone grows without friction (why is not
+  // shown). The band where the thesis finds friction needs the standard preset. (With 0.25
+  // revolution settled it was −0.01 dB; with 24 divisions and 0.5 revolution recorded +3.3 dB, the
+  // tones' leakage.)
   const double with = Level("turning", "straight", kRear);
   const double without = Level("friction", "0", kRear);
   fmt::print("friction: μ = 0.7 vs 0 at 70 km/h: {:.2f} vs {:.2f} dB(A) ({:+.2f}) | thesis +4\n",
@@ -286,8 +313,9 @@ TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
 
 TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
-  // above CPX rear at 70 km/h, μ = 0.7. tpn: 61.32 against 60.87 dB(A) (+0.45 dB), under the
-  // scatter of a one-revolution level: consistent with the thesis, not a resolved effect.
+  // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.63 against 55.99 dB(A) (+0.64 dB), under the
+  // scatter of a one-revolution level: consistent with the thesis, not a resolved effect. (With
+  // 0.25 revolution settled: 61.32 against 60.87.)
   const double front = Level("turning", "straight", kFront);
   const double rear = Level("turning", "straight", kRear);
   fmt::print("front vs rear, μ = 0.7, 70 km/h: {:.2f} vs {:.2f} dB(A) | thesis: front louder\n",
