@@ -116,7 +116,8 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   // against 26.0 dB(A), +30.0 dB (with 0.25 revolution settled: 60.9 against 35.6, +25.3, the
   // air's start in both; with 24 divisions and half a revolution: 83.1 against 35.9, +47.2, the
   // tones' leakage and the tire's hopping).
-  const double road = OnRoad(70, 0.7).rear_dBA, air = InAir(70).rear_dBA;
+  const double road = OnRoad(70, 0.7).rear_dBA;
+  const double air = InAir(70).rear_dBA;
   fmt::print(
       "contact − in air at 70 km/h, CPX rear: tpn {:+.1f} dB | thesis +27…+30 dB (Fig 4.26)\n",
       road - air);
@@ -130,7 +131,9 @@ TEST(NoiseValidation, DISABLED_InAirTheLevelRisesWithSpeed) {
   // revolution settled: the air's start. At 90 km/h the level grows with settling (the tire's
   // wake reaching the rear microphone as hydrodynamic pressure is the likely cause, not shown);
   // from 50 to 70 km/h it falls, unexplained.
-  const double l50 = InAir(50).rear_dBA, l70 = InAir(70).rear_dBA, l90 = InAir(90).rear_dBA;
+  const double l50 = InAir(50).rear_dBA;
+  const double l70 = InAir(70).rear_dBA;
+  const double l90 = InAir(90).rear_dBA;
   fmt::print(
       "in air, CPX rear: 50 / 70 / 90 km/h = {:.1f} / {:.1f} / {:.1f} dB(A); per +20 km/h tpn "
       "{:+.1f}, {:+.1f} dB | thesis ≈ +10 dB (Fig 4.18)\n",

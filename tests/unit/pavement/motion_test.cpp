@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -175,16 +174,14 @@ TEST(PavementMotion, TheCorneringCasesSlipTowardsTheTurningCentre) {
   // (−V sin α at the patch centre), so friction pushes the tire that way: the thesis's cornering
   // cases (data/cases/cornering_*, §6.4's 3.5°) must have it on the side of the centre.
   const std::filesystem::path cases = std::filesystem::path(TPN_SOURCE_DIR) / "data/cases";
-  for (const std::string speed : {"50", "70"}) {
-    for (const std::string turn : {"left", "right"}) {
-      const std::string file = "cornering_" + speed + "kmh_" + turn + ".toml";
-      const PavementMotion m = MotionFromCase(core::LoadCase(cases / file).operating);
-      const Eigen::Vector3d patch_centre(0.0, 0.0, m.height_m);
-      const double road_lateral_m_s = VelocityAt(m, patch_centre, 0.0).y();
-      EXPECT_NEAR(std::abs(m.slip_angle_rad), 3.5 * kDegToRad, 1e-12) << file;  // §6.4
-      EXPECT_GT(road_lateral_m_s * TurningCentre_m(m).y(), 0.0) << file;
-      EXPECT_NEAR(road_lateral_m_s, -m.speed_m_s * std::sin(m.slip_angle_rad), 1e-9) << file;
-    }
+  for (const char* file : {"cornering_50kmh_left.toml", "cornering_50kmh_right.toml",
+                           "cornering_70kmh_left.toml", "cornering_70kmh_right.toml"}) {
+    const PavementMotion m = MotionFromCase(core::LoadCase(cases / file).operating);
+    const Eigen::Vector3d patch_centre(0.0, 0.0, m.height_m);
+    const double road_lateral_m_s = VelocityAt(m, patch_centre, 0.0).y();
+    EXPECT_NEAR(std::abs(m.slip_angle_rad), 3.5 * kDegToRad, 1e-12) << file;  // §6.4
+    EXPECT_GT(road_lateral_m_s * TurningCentre_m(m).y(), 0.0) << file;
+    EXPECT_NEAR(road_lateral_m_s, -m.speed_m_s * std::sin(m.slip_angle_rad), 1e-9) << file;
   }
 }
 
