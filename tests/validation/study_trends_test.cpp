@@ -240,14 +240,17 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   // difference is about the largest spread of a case's halves (1.9 dB): a direction, barely
   // resolved. Without the slip angle (the pavement's curved path alone, F_y 8–16 N) it was
   // −0.55 dB, with the air's start in the record.
+  int left_cases = 0;
   for (const auto& [id, row] : Study().cases) {
     if (row.at("turning") != "left") continue;
+    ++left_cases;
     const double fy = std::stod(row.at("forces.mean_Fy_N"));
     const double fz = std::stod(row.at("forces.mean_Fz_N"));
     fmt::print("cornering {}: F_y = {:.0f} N, F_z = {:.0f} N\n", id, fy, fz);
     EXPECT_GT(fy, 0.0) << id;       // towards the centre of a left turn
     EXPECT_LT(fy, 0.7 * fz) << id;  // Coulomb, μ = 0.7
   }
+  EXPECT_EQ(left_cases, 2);  // 65 and 120 m
   const double louder = Figure("cornering", "left_minus_straight");
   fmt::print("cornering: left minus straight {:+.2f} dB(A) at 70 km/h | thesis: louder\n", louder);
   EXPECT_GT(louder, 0.1);
