@@ -25,20 +25,26 @@ function(tpn_add_module)
 endfunction()
 
 # tpn_add_gtest(NAME <name> SOURCES <files...> DEPS <targets...> [LABELS <labels...>]
-#               [PREFIX <prefix>] [RESOURCE_LOCK <name>] [COST <seconds>])
+#               [PREFIX <prefix>] [RESOURCE_LOCK <name>] [COST <seconds>]
+#               [TIMEOUT <seconds>])
 # One GoogleTest executable registered with ctest test by test (gtest_discover_tests); PREFIX goes
 # before each ctest name (e.g. "browser." so that `ctest -R browser` selects them). RESOURCE_LOCK:
 # its tests never run at the same time (they share a folder). COST: ctest -j starts costlier tests
 # first; on a clean clone (no timings yet) a long test given none starts in number order, late,
-# and then runs alone at the end.
+# and then runs alone at the end. TIMEOUT: the test's own limit, in place of the default that
+# `make test` gives ctest (--timeout 600).
 function(tpn_add_gtest)
-  cmake_parse_arguments(ARG "" "NAME;PREFIX;RESOURCE_LOCK;COST" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;PREFIX;RESOURCE_LOCK;COST;TIMEOUT" "SOURCES;DEPS;LABELS"
+                        ${ARGN})
   set(lock "")
   if(ARG_RESOURCE_LOCK)
     set(lock RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
   endif()
   if(ARG_COST)
     list(APPEND lock COST "${ARG_COST}")
+  endif()
+  if(ARG_TIMEOUT)
+    list(APPEND lock TIMEOUT "${ARG_TIMEOUT}")
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main tpn_build_flags)

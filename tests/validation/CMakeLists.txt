@@ -35,8 +35,9 @@ tpn_add_gtest(NAME validation_noise
   LABELS validation)
 
 # The Ch 5–7 trends from one `tpn study` on the quick preset's air with 80 divisions (width, load,
-# cornering, radius, speed, friction, front/rear; ≈ 6 min: eight coupled runs, once per build —
-# the tests share its folder, one at a time).
+# cornering, radius, speed, friction, front/rear; eight coupled runs, once per build — the tests
+# share its folder, one at a time). The first test runs the study: 410 s alone on 2 cores, 592 s
+# beside the other tests on a clean clone, so it gets 1200 s in place of make test's 600.
 tpn_add_gtest(NAME validation_study_trends
   SOURCES
     study_trends_test.cpp
@@ -44,7 +45,8 @@ tpn_add_gtest(NAME validation_study_trends
   DEPS tpn::io nlohmann_json::nlohmann_json fmt::fmt
   LABELS validation
   RESOURCE_LOCK validation_study_trends
-  COST 300)
+  COST 300
+  TIMEOUT 1200)
 target_include_directories(validation_study_trends PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/tools)
 target_compile_definitions(validation_study_trends PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>")
 add_dependencies(validation_study_trends tpn)
