@@ -9,6 +9,9 @@ option(TPN_BUILD_BENCH "Build the benchmarks under bench/" ON)
 # Apache-2.0 and links nothing GPL-only, so the Ceres refinement of the calibration is built only
 # on request, against a Ceres built without SuiteSparse.
 option(TPN_WITH_CERES "Ceres least-squares refinement in tpn::calibrate (needs a Ceres without SuiteSparse)" OFF)
+# `make fuzz`: clang builds the fuzz targets of tests/fuzz with libFuzzer (TPN_SANITIZE then holds
+# address,undefined,fuzzer-no-link); without it they are replayed over their corpus by ctest.
+option(TPN_FUZZ "Build tests/fuzz as libFuzzer targets (clang; see `make fuzz`)" OFF)
 set(TPN_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers passed to -fsanitize= (e.g. address,undefined); empty for none")
 

@@ -4,13 +4,18 @@
 #   make test           same set-up, then the whole test suite (ctest)
 #   make bench          same set-up, then the benchmarks in bench/
 #   make test-sanitize  the test suite built with -fsanitize=address,undefined (build-sanitize/)
+#   make fuzz           the readers of user files under libFuzzer (clang, build-fuzz/), each for
+#                       FUZZ_SECONDS (60); what it finds goes to build-fuzz/fuzz-artifacts/
 #   make format         clang-format every source file in place
 JOBS  ?= $(shell nproc)
 BUILD ?= build
 SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := case_toml tire_toml study_toml footprint_csv record_csv wav
 DEFAULT_CASE := data/cases/standard_70kmh.toml
 
-.PHONY: all deps configure build run test bench test-sanitize format clean
+.PHONY: all deps configure build run test bench test-sanitize fuzz format clean
 
 all: build
 
@@ -38,8 +43,16 @@ test-sanitize: deps
 	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	@cd $(SANITIZE_BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
 
+fuzz:
+	@bash tools/install_deps.sh fuzz
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DTPN_FUZZ=ON -DTPN_SANITIZE=address,undefined,fuzzer-no-link -DTPN_WITH_MPI=OFF \
+	  -DTPN_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	@bash tools/run_fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 clean:
-	@rm -rf $(BUILD) $(SANITIZE_BUILD)
+	@rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages tpn needs that are not installed yet; does nothing when all are.
-# Used by `make run`, `make test` and `make bench`. Needs root (or sudo) only when something is missing.
+# Used by `make run`, `make test` and `make bench`; `make fuzz` calls it as `install_deps.sh fuzz`,
+# which adds clang and its libFuzzer runtime. Needs root (or sudo) only when something is missing.
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,9 @@ packages=(
   # tests/browser renders report.html in headless Chromium and decodes its PNG screenshots
   chromium zlib1g-dev
 )
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -435,11 +435,12 @@ namespace {
 // the strides sy and sz. The arithmetic is written in the same order as the formulas of the file
 // header, so the result does not depend on how the rows are shared among threads.
 
-// The row kernels are compiled twice on x86-64 with GCC or Clang, for the baseline (SSE2) and for
+// The row kernels are compiled twice on x86-64 with GCC, for the baseline (SSE2) and for
 // AVX2, and the loader picks the one the CPU runs (function multiversioning; CI machines are
 // unknown, so no -march). AVX2 without FMA performs the same IEEE operations on twice the lanes,
-// so both give bit-identical results.
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+// so both give bit-identical results. Clang 14 (`make fuzz`) cannot clone a noinline function:
+// there they are compiled once, for the baseline.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
 #define TPN_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define TPN_ROW_KERNEL
