@@ -108,8 +108,13 @@ int RunAirCommand(const AirArgs& args) {
   j["air"] = AirJson(r);
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  j["timings_s"] = {
-      {"shape", r.shape_s}, {"air", r.air_s}, {"body_builds", r.body_build_s}, {"total", total_s}};
+  // Wall-clock times go to their own file, so that a rerun gives summary.json byte for byte.
+  const nlohmann::ordered_json timings = {{"shape", r.shape_s},
+                                          {"air", r.air_s},
+                                          {"body_builds", r.body_build_s},
+                                          {"regrids", RegridSeconds(r)},
+                                          {"total", total_s}};
+  io::WriteFileAtomically(out / "timings.json", timings.dump(2) + "\n");
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
   PrintLevels(r, analyses);

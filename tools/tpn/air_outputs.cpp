@@ -184,9 +184,14 @@ nlohmann::json RegridsJson(const fsi::AirRunResult& r) {
                        {"h_ep_iterations", g.iterations},
                        {"h_ep_mm", 1e3 * g.h_ep_m},
                        {"converged", g.converged},
-                       {"message", g.message},
-                       {"seconds", g.seconds}});
+                       {"message", g.message}});
   return regrids;
+}
+
+nlohmann::json RegridSeconds(const fsi::AirRunResult& r) {
+  nlohmann::json seconds = nlohmann::json::array();
+  for (const auto& g : r.regrids) seconds.push_back(g.seconds);
+  return seconds;
 }
 
 nlohmann::json AirJson(const fsi::AirRunResult& r) {

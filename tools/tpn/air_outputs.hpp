@@ -67,8 +67,11 @@ void WriteAirFiles(const std::filesystem::path& out, const core::Case& c,
                    const std::vector<MarkedTone>& tones, const std::string& air_forces_file,
                    const std::string& map_title);
 
-// summary.json parts: the regrids and the air's grid and steps.
+// summary.json parts: the regrids and the air's grid and steps. Nothing in them depends on the
+// wall clock: the same case gives the same summary.json (issue 9).
 nlohmann::json RegridsJson(const fsi::AirRunResult& r);
+// timings.json part: the wall-clock seconds of each regrid, in order.
+nlohmann::json RegridSeconds(const fsi::AirRunResult& r);
 nlohmann::json AirJson(const fsi::AirRunResult& r);
 
 // The table of levels printed at the end of a run (with the broadband's when there are tones).

@@ -384,8 +384,11 @@ int RunStiffness(const StiffnessArgs& a) {
   j["worst_error_percent_at_expected"] = 100.0 * r.start.Worst();
   j["stop_reasons"] = r.stop_reasons;
   j["evaluations"] = r.evaluations;
-  j["seconds"] = r.seconds;
   if (a.sensitivity) j["sensitivity"] = sensitivity;
+  // Wall-clock times go to their own file: the same inputs and seed give summary.json byte for
+  // byte (issue 9), also when the search was killed and resumed.
+  const nlohmann::ordered_json timings = {{"total", r.seconds}};
+  io::WriteFileAtomically(out / "timings.json", timings.dump(2) + "\n");
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
   io::WriteFileAtomically(out / "calibration_report.html", CalibrationReportHtml(r, a.method));
   fs::remove(out / kStateFile);  // complete: nothing to resume

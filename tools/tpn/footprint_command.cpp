@@ -175,8 +175,7 @@ nlohmann::ordered_json Summary(const FootprintArgs& args, const core::Case& c,
                   {"load_steps", options.load_steps},
                   {"load_tolerance", options.load_tolerance}};
   j["inflation_solve"] = {{"iterations", run.inflation.iterations.size()},
-                          {"final_relative_residual", run.inflation.final_relative_residual},
-                          {"seconds", run.inflation_s}};
+                          {"final_relative_residual", run.inflation.final_relative_residual}};
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const contact::Footprint& f : run.footprints) {
     list.push_back({{"load_N", f.target_load_N},
@@ -197,11 +196,9 @@ nlohmann::ordered_json Summary(const FootprintArgs& args, const core::Case& c,
                     {"nodes_in_contact", f.patch.nodes_in_contact},
                     {"nodes_slipping", f.resultants.nodes_slipping},
                     {"newton_iterations", f.iterations},
-                    {"factorizations", f.factorizations},
-                    {"seconds", f.seconds}});
+                    {"factorizations", f.factorizations}});
   }
   j["footprints"] = std::move(list);
-  j["total_s"] = run.total_s;
   return j;
 }
 
@@ -261,6 +258,12 @@ int RunFootprint(FootprintArgs args) {
     io::WriteVtu(out / ("footprint_" + tag + ".vtu"), FootprintGrid(tire, run, f));
   }
   io::WriteFileAtomically(out / "footprints.csv", FootprintsCsv(run));
+  // Wall-clock times go to their own file, so that a rerun gives summary.json byte for byte.
+  nlohmann::ordered_json timings = {{"inflation", run.inflation_s},
+                                    {"footprints", nlohmann::ordered_json::array()},
+                                    {"total", run.total_s}};
+  for (const contact::Footprint& f : run.footprints) timings["footprints"].push_back(f.seconds);
+  io::WriteFileAtomically(out / "timings.json", timings.dump(2) + "\n");
   io::WriteFileAtomically(out / "summary.json",
                           Summary(args, c, tire, surface, run, options).dump(2) + "\n");
 

@@ -224,6 +224,7 @@ void AppendFigures(const RunOutputs& r, Out out) {
 void AppendFiles(const RunOutputs& r, Out out) {
   const std::vector<std::pair<std::string, std::string>> files = {
       {"summary.json", "inputs echoed, levels, forces, footprint, statistics"},
+      {"timings.json", "wall-clock times of the run's stages, and its checkpointing"},
       {"spectra.csv", "one-third-octave bands per microphone, artefact bands named"},
       {"probes.csv", "pressure at each microphone against time"},
       {"forces.csv", "the pavement's force on the tire, hub speed, contact, against time"},

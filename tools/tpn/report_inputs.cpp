@@ -250,7 +250,9 @@ RunOutputs ReadRunOutputs(const fs::path& dir) {
   Require(summary_file, r.summary, "inputs", nlohmann::json::value_t::object);
   RequireNumber(summary_file, r.summary, "air.steps");
   RequireNumber(summary_file, r.summary, "air.cells");
-  Require(summary_file, r.summary, "timings_s", nlohmann::json::value_t::object);
+  // The wall-clock times are kept apart from the results (timings.json); the page shows them
+  // beside the run statistics when the folder has them.
+  if (fs::exists(dir / "timings.json")) r.summary["timings_s"] = ReadSummary(dir / "timings.json");
   r.microphones = Microphones(summary_file, r.summary);
   r.spectra = ReadSpectra(dir / "spectra.csv", r.microphones);
   const nlohmann::ordered_json* in_air = Find(r.summary, "inputs.in_air");

@@ -233,9 +233,11 @@ int RunRoll(RollArgs args) {
                   {"mean_Mz_Nm", r.mean_moment_z_Nm},
                   {"Fz_relative_fluctuation", r.fz_relative_fluctuation},
                   {"Fz_fluctuation_per_element_passing", r.fz_smoothed_fluctuation}};
-  j["timings_s"] = {{"total", r.total_s},
-                    {"internal_force", r.dynamics.internal_force_s},
-                    {"contact", r.dynamics.callback_s}};
+  // Wall-clock times go to their own file, so that a rerun gives summary.json byte for byte.
+  const nlohmann::ordered_json timings = {{"total", r.total_s},
+                                          {"internal_force", r.dynamics.internal_force_s},
+                                          {"contact", r.dynamics.callback_s}};
+  io::WriteFileAtomically(out / "timings.json", timings.dump(2) + "\n");
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -314,13 +314,17 @@ int RunRunCommand(const RunArgs& given) {
   }
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  j["timings_s"] = {{"air", air.air_s},
-                    {"body_builds", air.body_build_s},
-                    {"coupled", coupled ? coupled->total_s : 0.0},
-                    {"total", total_s}};
+  // Wall-clock times and how the run was checkpointed go to their own file: the same case gives
+  // summary.json byte for byte, rerun or resumed (issue 9).
+  nlohmann::ordered_json timings = {{"air", air.air_s},
+                                    {"body_builds", air.body_build_s},
+                                    {"coupled", coupled ? coupled->total_s : 0.0},
+                                    {"regrids", RegridSeconds(air)},
+                                    {"total", total_s}};
   if (o.checkpoint_every_steps > 0 || !o.resume_from.empty())
-    j["checkpoint"] = {{"every_steps", o.checkpoint_every_steps},
-                       {"resumed", !o.resume_from.empty()}};
+    timings["checkpoint"] = {{"every_steps", o.checkpoint_every_steps},
+                             {"resumed", !o.resume_from.empty()}};
+  io::WriteFileAtomically(out / "timings.json", timings.dump(2) + "\n");
   io::WriteFileAtomically(out / "summary.json", j.dump(2) + "\n");
 
   WriteRunReport(out);
