@@ -45,11 +45,16 @@ StiffnessCalibrationResult CalibrateStiffness(const core::Case& c, const core::T
   const FootprintObjective fine(c, measured, result.parameters, footprint);
 
   long coarse_evaluations = 0;
+  // A resumed search on the case's own mesh: the evaluations its state counts were made by the
+  // process that was killed, not by `fine`, yet they are the search's (as in an uninterrupted run).
+  long restored_evaluations = 0;
+  const auto evaluations = [&] {
+    return fine.evaluations() + coarse_evaluations + restored_evaluations;
+  };
   auto record = [&](std::string stage, int iteration, double worst, double sum_squares,
                     std::vector<double> x) {
-    CalibrationRecord r{
-        std::move(stage), iteration,   fine.evaluations() + coarse_evaluations, worst, sum_squares,
-        seconds(),        std::move(x)};
+    CalibrationRecord r{std::move(stage), iteration, evaluations(), worst,
+                        sum_squares,      seconds(), std::move(x)};
     result.history.push_back(r);
     if (hooks.on_record) hooks.on_record(r);
   };
@@ -88,6 +93,7 @@ StiffnessCalibrationResult CalibrateStiffness(const core::Case& c, const core::T
       }
     }
     const FootprintObjective& search = coarse ? *coarse : fine;
+    if (!coarse && hooks.resume != nullptr) restored_evaluations = hooks.resume->evaluations;
     const GeneticResult ga = RunGenetic(search, genetic, hooks.resume, hooks.resume_history,
                                         [&](const GenerationRecord& g, const GeneticState& state) {
                                           if (coarse) coarse_evaluations = state.evaluations + 1;
@@ -119,7 +125,7 @@ StiffnessCalibrationResult CalibrateStiffness(const core::Case& c, const core::T
   }
   result.best = best;
   result.tire = WithParameters(c.tire_spec, result.parameters, best.x);
-  result.evaluations = fine.evaluations() + coarse_evaluations;
+  result.evaluations = evaluations();
   result.seconds = seconds();
   return result;
 }
