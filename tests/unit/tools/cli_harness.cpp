@@ -4,9 +4,11 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace tpn::test {
@@ -70,11 +72,51 @@ int RunUntilFileAppears(const std::string& command, const fs::path& file) {
   return raw;
 }
 
+int RunAndKillAfter(const std::string& command, double seconds) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int raw = 0;
+  if (pid < 0) return raw;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &raw, WNOHANG) == pid) return raw;
+    usleep(2000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &raw, 0);
+  return raw;
+}
+
+std::vector<double> KillDelays(unsigned seed, int count, double low_s, double high_s) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> delay(low_s, high_s);
+  std::vector<double> out;
+  for (int k = 0; k < count; ++k) out.push_back(delay(generator));
+  return out;
+}
+
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string FirstDifference(const fs::path& a, const fs::path& b) {
+  const std::string x = ReadFile(a), y = ReadFile(b);
+  if (x == y) return "";
+  std::istringstream xs(x), ys(y);
+  std::string lx, ly;
+  for (int line = 1;; ++line) {
+    const bool more_x = static_cast<bool>(std::getline(xs, lx));
+    const bool more_y = static_cast<bool>(std::getline(ys, ly));
+    if (!more_x || !more_y || lx != ly)
+      return a.string() + " and " + b.string() + " differ at line " + std::to_string(line) + ": '" +
+             (more_x ? lx : "(end)") + "' against '" + (more_y ? ly : "(end)") + "'";
+  }
 }
 
 }  // namespace tpn::test

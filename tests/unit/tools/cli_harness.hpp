@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace tpn::test {
 
@@ -42,6 +43,18 @@ std::string Source(const std::string& relative);
 // status (WIFSIGNALED if it was killed, WIFEXITED if it ended first).
 int RunUntilFileAppears(const std::string& command, const fs::path& file);
 
+// Runs the shell `command` and kills it (SIGKILL) after `seconds` unless it ends first; returns its
+// wait status (WIFSIGNALED if it was killed).
+int RunAndKillAfter(const std::string& command, double seconds);
+
+// Moments to kill a command at: `count` delays drawn uniformly from [low_s, high_s] by a generator
+// seeded with `seed`, so a failing sequence can be replayed.
+std::vector<double> KillDelays(unsigned seed, int count, double low_s, double high_s);
+
 std::string ReadFile(const fs::path& path);
+
+// "" if the two files hold the same bytes; otherwise the first line where they differ, with both
+// versions of it (a readable failure message for two large files expected to be equal).
+std::string FirstDifference(const fs::path& a, const fs::path& b);
 
 }  // namespace tpn::test

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -23,7 +24,10 @@
 namespace {
 
 using tpn::test::CommandResult;
+using tpn::test::FirstDifference;
+using tpn::test::KillDelays;
 using tpn::test::ReadFile;
+using tpn::test::RunAndKillAfter;
 using tpn::test::RunUntilFileAppears;
 using tpn::test::Scratch;
 using tpn::test::Source;
@@ -272,8 +276,8 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
                            "' --revolutions 0.05 --settle-revolutions 0.25 --out ";
   const CommandResult one = Tpn(args + "one --threads 1", s.dir());
   ASSERT_EQ(one.status, 0) << one.err;
-  for (const char* f : {"summary.json", "spectra.csv", "probes.csv", "forces.csv", "air_forces.csv",
-                        "footprint.csv", "report.html"})
+  for (const char* f : {"summary.json", "timings.json", "spectra.csv", "probes.csv", "forces.csv",
+                        "air_forces.csv", "footprint.csv", "report.html"})
     EXPECT_TRUE(fs::exists(s.dir() / "one" / f)) << f;
   EXPECT_NE(one.out.find("report: " + (s.dir() / "one/report.html").string()), std::string::npos)
       << one.out;
@@ -351,6 +355,11 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
     ++rows;
   }
   EXPECT_GT(rows, 20);
+  // Issue 9: the same case gives summary.json byte for byte, rerun, and here on another thread
+  // count too (the solvers' sums do not depend on how the work is shared); the wall-clock times
+  // that differ from run to run are in timings.json.
+  EXPECT_EQ(FirstDifference(s.dir() / "one/summary.json", s.dir() / "two/summary.json"), "");
+  EXPECT_NE(ReadFile(s.dir() / "one/timings.json").find("\"total\""), std::string::npos);
 }
 
 // level_dB of each row of a spectra.csv (microphone,band_Hz,power_Pa2,level_dB,…), in order.
@@ -368,33 +377,50 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
   return levels;
 }
 
-TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
-  // The issue's test: the quick case rolled 0.5 revolution by the structure alone, then 0.25 +
-  // 0.05 with the air (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and
-  // regrids at ≈ 1682), once straight through and once killed (SIGKILL) as soon as its first
-  // checkpoint, at step 1800 (after the regrid: the adapted grid is in it; checkpoints begin with
-  // the air), has appeared, then resumed. The spectra must agree within 0.1 dB per band; they
-  // should agree to the bit.
+TEST(TpnCli, RunKilledAfterACheckpointAndAtRandomMomentsResumesToTheUninterruptedRun) {
+  // The quick case rolled 0.5 revolution by the structure alone, then 0.25 + 0.05 with the air
+  // (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and regrids at ≈ 1682), once
+  // straight through and once killed (SIGKILL) as soon as its first checkpoint has appeared
+  // (checkpoints begin with the air; here every 150 steps), then resumed and killed again at
+  // three moments drawn (seed 6, issue 9) over a resume's duration, each time resumed from the
+  // newest checkpoint, and resumed to the end. Issue 6 asks the spectra to agree within 0.1 dB per
+  // band; the solvers are deterministic, so summary.json agrees byte for byte.
   Scratch s("run_resume");
   const std::string args = "run '" + Source("data/cases/quick_70kmh.toml") +
                            "' --revolutions 0.05 --settle-revolutions 0.25 --threads 2 --out ";
+  const auto start = std::chrono::steady_clock::now();
   const CommandResult whole = Tpn(args + "whole", s.dir());
   ASSERT_EQ(whole.status, 0) << whole.err;
+  const double whole_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const fs::path killed = s.dir() / "killed";
+  const fs::path checkpoint = killed / "checkpoint.tpnck";
   const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " + args + "'" +
-                              killed.string() + "' --checkpoint-every 1800 >/dev/null 2>&1";
-  const int raw = RunUntilFileAppears(command, killed / "checkpoint.tpnck");
+                              killed.string() + "' --checkpoint-every 150 >/dev/null 2>&1";
+  const int raw = RunUntilFileAppears(command, checkpoint);
   ASSERT_TRUE(WIFSIGNALED(raw)) << "the run ended before its checkpoint appeared";
   ASSERT_FALSE(fs::exists(killed / "spectra.csv")) << "killed after it had finished";
 
-  const CommandResult resumed = Tpn("run --resume '" + killed.string() + "' --threads 2", s.dir());
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("resuming from " + (killed / "checkpoint.tpnck").string() +
-                             ": step 1800 of "),
-            std::string::npos)
-      << resumed.out;
-  EXPECT_FALSE(fs::exists(killed / "checkpoint.tpnck"));  // removed once the run is complete
+  const std::string resume = "run --resume '" + killed.string() + "' --threads 2";
+  int kills = 1;
+  for (const double delay_s : KillDelays(6, 3, 0.02 * whole_s, 0.3 * whole_s)) {
+    const int again = RunAndKillAfter(
+        "exec '" + std::string(TPN_EXECUTABLE) + "' " + resume + " >/dev/null 2>&1", delay_s);
+    std::printf("resume killed after %.2f s: %s\n", delay_s,
+                WIFSIGNALED(again) ? "yes" : "it ended first");
+    if (!WIFSIGNALED(again)) break;
+    ++kills;
+  }
+  if (fs::exists(checkpoint)) {  // not yet complete: the last resume runs to the end
+    const CommandResult resumed = Tpn(resume, s.dir());
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_NE(resumed.out.find("resuming from " + checkpoint.string() + ": step "),
+              std::string::npos)
+        << resumed.out;
+  }
+  EXPECT_GE(kills, 2) << "no resume was interrupted";
+  EXPECT_FALSE(fs::exists(checkpoint));  // removed once the run is complete
   const std::vector<double> a = SpectrumLevels(s.dir() / "whole/spectra.csv");
   const std::vector<double> b = SpectrumLevels(killed / "spectra.csv");
   ASSERT_EQ(a.size(), b.size());
@@ -402,8 +428,9 @@ TEST(TpnCli, RunKilledAfterACheckpointAndResumedGivesTheUninterruptedSpectrum) {
   double largest_dB = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k)
     largest_dB = std::max(largest_dB, std::abs(a[k] - b[k]));
-  std::printf("killed at step 1800 and resumed: largest band difference %.3g dB\n", largest_dB);
+  std::printf("killed %d times and resumed: largest band difference %.3g dB\n", kills, largest_dB);
   EXPECT_LE(largest_dB, 0.1);
+  EXPECT_EQ(FirstDifference(killed / "summary.json", s.dir() / "whole/summary.json"), "");
 }
 
 TEST(TpnCli, ResumeRefusesAMissingCheckpointAndRunOptionsWithExitTwo) {
@@ -1065,26 +1092,41 @@ TEST(TpnCli, CalibrateStiffnessWritesTheTireHistoryComparisonAndReport) {
   EXPECT_NE(report.find("Convergence"), std::string::npos);
 }
 
-TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationResumesToTheSameAnswer) {
+TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationAndAtRandomMomentsResumesToTheSameAnswer) {
   // Issue 7: resumable from the last completed generation. Killed (SIGKILL) as soon as the first
-  // checkpoint (after the initial population) is written, then resumed: the same constants as an
-  // uninterrupted run to 1e-9 relative (each generation's seed is fixed, so to the bit).
+  // checkpoint (after the initial population) is written, then resumed and killed again at three
+  // moments drawn (seed 4, issue 9), and resumed to the end: the same constants as an
+  // uninterrupted run to 1e-9 relative (issue 9 asks 1e-6; each generation's seed is fixed, so
+  // they agree to the bit).
   Scratch s("calibrate_resume");
+  const auto start = std::chrono::steady_clock::now();
   const CommandResult whole =
       Tpn(CalibrateArgs((s.dir() / "whole").string(), 3) + " --no-sensitivity", s.dir());
   ASSERT_EQ(whole.status, 0) << whole.err;
+  const double whole_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const fs::path killed = s.dir() / "killed";
   const std::string command = "exec '" + std::string(TPN_EXECUTABLE) + "' " +
-                              CalibrateArgs(killed.string(), 3) +
-                              " --no-sensitivity >/dev/null 2>&1";
-  const int raw = RunUntilFileAppears(command, killed / "ga_state.json");
+                              CalibrateArgs(killed.string(), 3) + " --no-sensitivity";
+  const int raw = RunUntilFileAppears(command + " >/dev/null 2>&1", killed / "ga_state.json");
   ASSERT_TRUE(WIFSIGNALED(raw)) << "the calibration ended before its first checkpoint";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
-  const CommandResult resumed =
-      Tpn(CalibrateArgs(killed.string(), 3) + " --no-sensitivity --resume", s.dir());
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("resuming the genetic search after generation 0"), std::string::npos)
-      << resumed.out;
+  int kills = 1;
+  for (const double delay_s : KillDelays(4, 3, 0.05 * whole_s, 0.6 * whole_s)) {
+    const int again = RunAndKillAfter(command + " --resume >/dev/null 2>&1", delay_s);
+    std::printf("resume killed after %.2f s: %s\n", delay_s,
+                WIFSIGNALED(again) ? "yes" : "it ended first");
+    if (!WIFSIGNALED(again)) break;
+    ++kills;
+  }
+  EXPECT_GE(kills, 2) << "no resume was interrupted";
+  if (fs::exists(killed / "ga_state.json")) {  // not yet complete
+    const CommandResult resumed =
+        Tpn(CalibrateArgs(killed.string(), 3) + " --no-sensitivity --resume", s.dir());
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_NE(resumed.out.find("resuming the genetic search after generation "), std::string::npos)
+        << resumed.out;
+  }
   const nlohmann::json a = ReadJson(s.dir() / "whole/summary.json");
   const nlohmann::json b = ReadJson(killed / "summary.json");
   ASSERT_EQ(a["parameters"].size(), b["parameters"].size());
@@ -1093,6 +1135,8 @@ TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationResumesToTheSameAnswer) {
     const double y = b["parameters"][i]["calibrated"].get<double>();
     EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << a["parameters"][i]["name"];
   }
+  // The whole summary, byte for byte: no wall-clock time is in it (issue 9; timings.json).
+  EXPECT_EQ(FirstDifference(killed / "summary.json", s.dir() / "whole/summary.json"), "");
   EXPECT_FALSE(fs::exists(killed / "ga_state.json"));  // complete: removed
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using tpn::test::CommandResult;
+using tpn::test::KillDelays;
 using tpn::test::ReadFile;
+using tpn::test::RunAndKillAfter;
 using tpn::test::RunUntilFileAppears;
 using tpn::test::Scratch;
 using tpn::test::Shell;
@@ -82,6 +86,31 @@ TEST(TpnStudyCli, KilledAndRunAgainItRunsOnlyTheCasesLeftAndGivesTheSameTables) 
   // Run once more: nothing left to run.
   const CommandResult third = Tpn("study fp.toml --out killed", s.dir());
   EXPECT_NE(third.out.find("4 done before, 0 to run"), std::string::npos) << third.out;
+}
+
+TEST(TpnStudyCli, KilledAtRandomMomentsAndRunAgainItGivesTheSameTables) {
+  // Issue 9: SIGKILL at four moments drawn (seed 9) over the whole study's duration, each time
+  // run again, then run to its end: the tables and the summary equal the uninterrupted study's,
+  // byte for byte, whatever the kills hit (a case's run, its result files, the tables).
+  Scratch s("study_random_kill");
+  s.Write("fp.toml", FootprintStudy());
+  const auto start = std::chrono::steady_clock::now();
+  const CommandResult whole = Tpn("study fp.toml --out whole", s.dir());
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const double whole_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string command =
+      "cd '" + s.dir().string() + "' && exec '" + TPN_EXECUTABLE + "' study fp.toml --out killed";
+  int killed = 0;
+  for (const double delay_s : KillDelays(9, 4, 0.05 * whole_s, 0.9 * whole_s)) {
+    const int raw = RunAndKillAfter(command + " >/dev/null 2>&1", delay_s);
+    if (WIFSIGNALED(raw)) ++killed;
+    std::printf("killed after %.2f s: %s\n", delay_s, WIFSIGNALED(raw) ? "yes" : "ended first");
+  }
+  EXPECT_GE(killed, 2) << "the kills came too late to interrupt the study";
+  const CommandResult last = Tpn("study fp.toml --out killed", s.dir());
+  ASSERT_EQ(last.status, 0) << last.out << last.err;
+  EXPECT_EQ(Tables(s.dir() / "killed"), Tables(s.dir() / "whole"));
 }
 
 TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
