@@ -10,7 +10,9 @@ tpn_add_gtest(NAME unit_tpn_cli SOURCES tpn_cli_test.cpp cli_harness.cpp
               DEPS nlohmann_json::nlohmann_json LABELS unit)
 tpn_add_gtest(NAME unit_tpn_study_cli SOURCES tpn_study_cli_test.cpp cli_harness.cpp
               DEPS nlohmann_json::nlohmann_json LABELS unit)
-foreach(suite unit_tpn_cli unit_tpn_study_cli)
+# The README's table of bad inputs, row by row.
+tpn_add_gtest(NAME unit_tpn_bad_input SOURCES tpn_bad_input_test.cpp cli_harness.cpp LABELS unit)
+foreach(suite unit_tpn_cli unit_tpn_study_cli unit_tpn_bad_input)
   target_compile_definitions(${suite} PRIVATE TPN_EXECUTABLE="$<TARGET_FILE:tpn>"
                                               TPN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(${suite} tpn)
