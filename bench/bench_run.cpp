@@ -5,9 +5,12 @@
 // 0.5 revolution settled with the air and 0.5 recorded, at the given thread counts, and prints the
 // wall time, its ratio to the budget and to the thesis's ≈ 150 hours on a 6-core Xeon (§1,
 // DESIGN.md), and the speed-up from the first thread count to the others measured in the same
-// process.
+// process. It also prints the process's peak resident memory after each run against issue 9's
+// budget of 4 GiB for the standard analysis (getrusage's ru_maxrss: the largest so far, so the
+// figure after the first run is that run's).
 //   bench_run [CASE] [THREADS …]   (default: data/cases/standard_70kmh.toml, threads 2 1)
 #include <fmt/format.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <string>
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
   o.revolutions = 0.5;
   o.progress_interval_s = 1e9;
   constexpr double kBudget_s = 15 * 60.0, kThesis_s = 150 * 3600.0;
+  constexpr double kMemoryBudget_GiB = 4.0;
   double first_s = 0.0;
   for (std::size_t n = 0; n < threads.size(); ++n) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
@@ -47,6 +51,11 @@ int main(int argc, char** argv) {
         n == 0
             ? std::string()
             : fmt::format("; {} → {} threads: {:.2f}×", threads[n], threads[0], seconds / first_s));
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double peak_GiB = static_cast<double>(usage.ru_maxrss) / (1024.0 * 1024.0);  // KiB
+    fmt::print("peak resident memory so far: {:.2f} GiB = {:.2f} × the {:.0f} GiB budget\n",
+               peak_GiB, peak_GiB / kMemoryBudget_GiB, kMemoryBudget_GiB);
   }
   return 0;
 }
