@@ -251,6 +251,22 @@ PatchGrid ContactPatchGrid(const tire::ShellMesh& mesh, const ContactSurface& co
   return grid;
 }
 
+DeepestPenetration DeepestPenetrationOf(const ContactSurface& contact,
+                                        const ContactEvaluation& evaluation) {
+  DeepestPenetration deepest;
+  double worst_ratio = 0.0;
+  for (std::size_t k = 0; k < evaluation.nodes.size() && k < contact.nodes.size(); ++k) {
+    const double depth_m = -evaluation.nodes[k].gap_m;
+    if (!(depth_m > 0.0)) continue;
+    const double ratio = depth_m / contact.offset_m[k];
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      deepest = {contact.nodes[k], depth_m, contact.offset_m[k]};
+    }
+  }
+  return deepest;
+}
+
 ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure::ShellModel& model,
                                   const structure::ShellState& state,
                                   const pavement::Surface& surface,

@@ -216,6 +216,21 @@ ContactEvaluation EvaluateContact(const ContactSurface& contact, const structure
                                   const pavement::PavementPose& pose, const ContactHistory& history,
                                   bool with_tangent, double step_s = 0.0);
 
+// The node that has gone deepest into the road relative to its bound. A node's outer point more
+// than its offset o_i (half the shell thickness) below the road puts the shell's mid-surface
+// through it: the penalty no longer carries the load (a load or a penetration_ratio the mesh
+// cannot take, or a step that lets the tread pass through). Normal contact penetrates about
+// penetration_ratio·h·λ/p_ref (1 % of h at the reference pressure), two orders below this bound.
+struct DeepestPenetration {
+  int node = -1;         // tire node id; −1 when no node penetrates
+  double depth_m = 0.0;  // −g of that node (> 0)
+  double bound_m = 0.0;  // its o_i
+
+  [[nodiscard]] bool Exceeded() const { return node >= 0 && depth_m > bound_m; }
+};
+DeepestPenetration DeepestPenetrationOf(const ContactSurface& contact,
+                                        const ContactEvaluation& evaluation);
+
 // The patch grid (patch.hpp) of an evaluation: each mesh node's outer point on the pavement plane
 // (pavement frame) and its gap; the beads, which never touch, as far away.
 PatchGrid ContactPatchGrid(const tire::ShellMesh& mesh, const ContactSurface& contact,

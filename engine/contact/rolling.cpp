@@ -411,6 +411,19 @@ void RollingRun::Impl::Start() {
     motion.height_m = now.height_m;
     ContactEvaluation ev = EvaluateContact(
         cs, tire.model, state, surface, pavement::PoseAt(motion, time_s), now.history, false, dt);
+    // Issue 9: a tread through the road ends the run. Thrown while the integrator evaluates its
+    // trial step, before the history is taken: the accepted state is the step before.
+    if (const DeepestPenetration deep = DeepestPenetrationOf(cs, ev); deep.Exceeded()) {
+      throw core::NumericalError(fmt::format(
+          "rolling contact at step {} (t = {:.6g} s): node {} is {:.2f} mm into the road, beyond "
+          "the bound of {:.2f} mm (half the shell's thickness: its mid-surface reaches the "
+          "road); the last good state (step {}) is kept. Likely causes: a load the contact's "
+          "penalty cannot carry on this mesh (penetration_ratio {:g}): the wheel load, or one "
+          "concentrated on a node such as the air's traction; or a time step that lets the "
+          "tread pass through the road",
+          std::lround(time_s / dt), time_s, deep.node, 1e3 * deep.depth_m, 1e3 * deep.bound_m,
+          std::lround(time_s / dt) - 1, options.footprint.contact.penetration_ratio));
+    }
     now.history = ev.history;  // one evaluation per step: accepted at once
     *force += ev.force;
     for (std::size_t k = 0; k < external_forces_N.size(); ++k)
