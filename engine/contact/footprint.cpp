@@ -234,6 +234,8 @@ bool FootprintOptions::IsValid(std::string* why) const {
   if (max_iterations < 1)
     return fail(fmt::format("max_iterations = {}: must be ≥ 1", max_iterations));
   if (load_steps < 1) return fail(fmt::format("load_steps = {}: must be ≥ 1", load_steps));
+  if (max_increment_cuts < 0 || max_increment_cuts > 10)
+    return fail(fmt::format("max_increment_cuts = {}: must be in [0, 10]", max_increment_cuts));
   if (max_step_halvings < 0)
     return fail(fmt::format("max_step_halvings = {}: must be ≥ 0", max_step_halvings));
   if (!(refactor_ratio >= 0.0 && refactor_ratio < 1.0))
@@ -350,17 +352,43 @@ FootprintRun SolveFootprints(const structure::TireStructure& tire, const pavemen
   }
   double previous_load = 0.0;
 
-  // 3. Each load from the previous one in load_steps increments.
+  // 3. Each load from the previous one in load_steps increments; a failing increment is cut in
+  // two halves from the last converged state (FootprintOptions::max_increment_cuts).
   for (double load : loads_N) {
     t0 = Clock::now();
     Footprint fp;
     fp.target_load_N = load;
     const int factorizations_before = solver.factorizations;
     Solver::Iterate e;
+    const auto increment = [&](const auto& self, double from_N, double to_N, int cuts) -> void {
+      const structure::ShellState q0 = q;
+      const double height0 = height;
+      const ContactHistory history0 = history;
+      try {
+        e = solver.Solve(to_N, &q, &height, history, &fp.iterations);
+        history = e.contact.history;  // accept the friction state of the increment
+        ++fp.increments;
+      } catch (const core::NumericalError& failure) {
+        if (cuts >= options.max_increment_cuts) {
+          if (cuts == 0) throw;
+          throw core::NumericalError(
+              fmt::format("{} (the increment cut in halves {} times)", failure.what(), cuts));
+        }
+        q = q0;
+        height = height0;
+        history = history0;
+        solver.factored = false;  // the factorisation was of the failed iterates
+        const double middle_N = 0.5 * (from_N + to_N);
+        say(fmt::format("load step {:.1f} → {:.1f} N did not converge ({}); in two halves", from_N,
+                        to_N, failure.what()));
+        self(self, from_N, middle_N, cuts + 1);
+        self(self, middle_N, to_N, cuts + 1);
+      }
+    };
     for (int s = 1; s <= options.load_steps; ++s) {
+      const double from = previous_load + (load - previous_load) * (s - 1) / options.load_steps;
       const double w = previous_load + (load - previous_load) * s / options.load_steps;
-      e = solver.Solve(w, &q, &height, history, &fp.iterations);
-      history = e.contact.history;  // accept the friction state of the increment
+      increment(increment, from, w, 0);
     }
     previous_load = load;
     fp.load_N = e.contact.resultants.force_N.z();

@@ -52,6 +52,12 @@ struct FootprintOptions {
   // Increments from the previous load (or from first touch) to each requested load. ≥ 1. One
   // suffices: on the standard mesh at 2920 N, two change length, width and area by < 0.1 %.
   int load_steps = 1;
+  // An increment whose Newton iterations fail (no convergence in max_iterations, or an element
+  // turned inside out) is taken again from the last converged state in two halves, each of them
+  // likewise, up to this many times (3: down to an eighth of it); then the footprint fails.
+  // [0, 10]. The stress study of issue 9 met one: the quick tire at 2400 N and 250 kPa, which
+  // converges in two halves.
+  int max_increment_cuts = 3;
   // Modified Newton: the factorisation is kept while the contact set is unchanged and the
   // residual falls by at least this factor per iteration. [0, 1); 0 refactors every iteration.
   double refactor_ratio = 0.25;
@@ -91,6 +97,7 @@ struct Footprint {
   double vertical_stiffness_N_m = 0.0;  // k_v = β − bᵀK⁻¹b at the solution (tire + contact)
   structure::ShellState state;
   int iterations = 0;
+  int increments = 0;  // load increments taken: load_steps, more where one had to be cut
   int factorizations = 0;
   double seconds = 0.0;
 };

@@ -220,6 +220,42 @@ TEST(SolveFootprints, ConvergesOnATexturedSurface) {
   EXPECT_GT(f.patch.area_m2, 0.0);
 }
 
+TEST(SolveFootprints, AnIncrementThatFailsIsCutInHalvesAndAnImpossibleLoadStillFails) {
+  // Issue 9's stress study: the quick tire at 2400 N and 250 kPa does not converge in one load
+  // increment (60 Newton iterations, residual 2.2e-2) and does in two halves
+  // (FootprintOptions::max_increment_cuts); 20 000 N at 100 kPa fails however it is cut.
+  core::Case c =
+      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");
+  c.tire.inflation_Pa = 250e3;
+  const structure::TireStructure tire = structure::BuildTireStructure(c);
+  FootprintOptions one;
+  one.max_increment_cuts = 0;
+  EXPECT_THROW((void)SolveFootprints(tire, pavement::Surface::Smooth(), {2400.0}, one),
+               core::NumericalError);
+  const FootprintRun cut =
+      SolveFootprints(tire, pavement::Surface::Smooth(), {2400.0}, FootprintOptions{});
+  const Footprint& f = cut.footprints.front();
+  EXPECT_EQ(f.increments, 2);
+  EXPECT_NEAR(f.load_N, 2400.0, 0.005 * 2400.0);
+  // The same as two increments asked for (the same path: 0 → 1200 → 2400 N).
+  FootprintOptions two = one;
+  two.load_steps = 2;
+  const Footprint g =
+      SolveFootprints(tire, pavement::Surface::Smooth(), {2400.0}, two).footprints.front();
+  EXPECT_NEAR(f.patch.area_m2, g.patch.area_m2, 1e-6 * g.patch.area_m2);
+
+  c.tire.inflation_Pa = 100e3;
+  const structure::TireStructure soft = structure::BuildTireStructure(c);
+  try {
+    (void)SolveFootprints(soft, pavement::Surface::Smooth(), {20000.0}, FootprintOptions{});
+    FAIL() << "expected core::NumericalError";
+  } catch (const core::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("(the increment cut in halves 3 times)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SolveFootprints, ASpinningTireGrowsWithTheSquareOfItsSpin) {
   // FootprintOptions::spin_rad_s: the centrifugal load m ω² r⊥ is linear in ω², and the tire's
   // growth under it small (≈ 1 mm at 90 km/h), so the inflated tire's outer radius grows as ω²:
