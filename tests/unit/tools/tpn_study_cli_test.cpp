@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "cli_harness.hpp"
@@ -115,9 +116,9 @@ TEST(TpnStudyCli, KilledAtRandomMomentsAndRunAgainItGivesTheSameTables) {
 
 TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
   Scratch s("study_fail");
-  // 12 000 N at 190 kPa on the quick mesh ends in the shell's "rotated by more than 90°"
-  // (exit 3); at 250 kPa it converges.
-  s.Write("fp.toml", FootprintStudy("[2000.0, 12000.0]"));
+  // 16 000 N at 190 kPa on the quick mesh ends in the shell's "rotated by more than 90°" (exit
+  // 3), also with its load increment cut in halves three times; at 250 kPa it converges.
+  s.Write("fp.toml", FootprintStudy("[2000.0, 16000.0]"));
   const CommandResult r = Tpn("study fp.toml --out out", s.dir());
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("3 ok, 1 failed"), std::string::npos) << r.out;
@@ -130,6 +131,55 @@ TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
   const CommandResult again = Tpn("study fp.toml --out out", s.dir());
   EXPECT_NE(again.out.find("4 done before, 0 to run"), std::string::npos) << again.out;
   EXPECT_EQ(again.status, 1);
+}
+
+TEST(TpnStudyCli, AHundredCasesWithTenFailingFinishEveryGoodCaseAndReportEveryFailure) {
+  // Issue 9's stress study: 100 footprint cases of the quick tire, 90 that converge (10 loads ×
+  // 9 inflation pressures; 2400 N at 250 kPa needs its load increment cut in two) and 10 given a
+  // load the quick shell cannot carry (20 000 N at 50 … 140 kPa: "rotated by more than 90°",
+  // exit 3). Every good case finishes with its result, every failure is in failures.csv with its
+  // message, nothing else is lost (run again, nothing is left to run).
+  Scratch s("study_stress");
+  s.Write("stress.toml",
+          "[study]\nname = \"stress\"\nbase_case = \"" + Source("data/cases/quick_70kmh.toml") +
+              "\"\nanalysis = \"footprint\"\npreset = \"quick\"\n"
+              "metric = \"footprints.0.area_mm2\"\n"
+              "[[designs]]\n[[designs.factors]]\nkey = \"operating.load_N\"\n"
+              "values = [1500.0, 1800.0, 2100.0, 2400.0, 2700.0, 3000.0, 3300.0, 3600.0, 3900.0, "
+              "4200.0]\n"
+              "[[designs.factors]]\nkey = \"tire.inflation_kPa\"\n"
+              "values = [190.0, 200.0, 210.0, 220.0, 230.0, 240.0, 250.0, 260.0, 270.0]\n"
+              "[[designs]]\n[[designs.factors]]\nkey = \"operating.load_N\"\nvalues = [20000.0]\n"
+              "[[designs.factors]]\nkey = \"tire.inflation_kPa\"\n"
+              "values = [50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0, 130.0, 140.0]\n");
+  const CommandResult r = Tpn("study stress.toml --jobs 2 --out out", s.dir());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;  // 1: the study ran, some cases failed
+  EXPECT_NE(r.out.find("100 cases: 90 ok, 10 failed"), std::string::npos) << r.out;
+  // failures.csv: a header and one row per failed case, each with its message.
+  const std::string failures = ReadFile(s.dir() / "out/failures.csv");
+  std::istringstream rows(failures);
+  std::string row;
+  std::getline(rows, row);
+  int failed = 0;
+  while (std::getline(rows, row)) {
+    ++failed;
+    EXPECT_GE(row.substr(0, 4), std::string("c091")) << row;  // the second design: c091 … c100
+    EXPECT_NE(row.find("numerical trouble (exit 3)"), std::string::npos) << row;
+    EXPECT_NE(row.find("rotated by more than 90"), std::string::npos) << row;
+  }
+  EXPECT_EQ(failed, 10) << failures;
+  // results.csv: every case, the 90 good ones with their area.
+  std::istringstream results(ReadFile(s.dir() / "out/results.csv"));
+  std::getline(results, row);
+  int ok = 0, all = 0;
+  while (std::getline(results, row)) {
+    ++all;
+    if (row.find(",true,") != std::string::npos) ++ok;
+  }
+  EXPECT_EQ(all, 100);
+  EXPECT_EQ(ok, 90);
+  const CommandResult again = Tpn("study stress.toml --out out", s.dir());
+  EXPECT_NE(again.out.find("100 done before, 0 to run"), std::string::npos) << again.out;
 }
 
 TEST(TpnStudyCli, BadInputExitsTwoWithOneMessageAndWritesNothing) {
