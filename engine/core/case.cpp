@@ -187,6 +187,10 @@ std::vector<KeyBinding<RunControl>> RunKeys() {
           "on_fsi_failure", &R::on_fsi_failure,
           {{"stop", OnFailure::kStop}, {"continue", OnFailure::kContinue}},
           "Unconverged coupling step: stop with the last good state, or continue with a warning."),
+      ChoiceKey("on_adapt_failure", &R::on_adapt_failure,
+                {{"stop", OnFailure::kStop}, {"continue", OnFailure::kContinue}},
+                "Air regrid that cannot reach the cell target (Eq 4.25): stop with the air as "
+                "before the regrid, or continue on the closest grid with a warning."),
       ChoiceKey("structural_damping", &R::structural_damping,
                 {{"mass", StructuralDamping::kMass}, {"rayleigh", StructuralDamping::kRayleigh}},
                 "Tire damping while rolling, ζ = 0.04 (§3.5): rayleigh = exact at 100 and 2500 "

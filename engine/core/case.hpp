@@ -141,6 +141,9 @@ struct RunControl {
   int fsi_max_iterations = 15;  // Eq 4.17–4.18
   double fsi_tolerance = 1e-3;  // Eq 4.19–4.20, relative
   OnFailure on_fsi_failure = OnFailure::kStop;
+  // An air regrid whose cell-count search (Eq 4.25) cannot reach mesh.fluid_cells within its
+  // tolerance: stop with the air as it was before the regrid, or go on with the closest grid.
+  OnFailure on_adapt_failure = OnFailure::kStop;
   // The tire's damping while rolling (contact/rolling.hpp), the thesis's ζ = 0.04 "for all
   // frequencies" (§3.5) as near as a direct integration gets it: Rayleigh, ζ = 0.04 at 100 and
   // 2500 Hz and ≥ 0.0154 between (the default), or mass damping, ζ = 0.04 at 100 Hz and

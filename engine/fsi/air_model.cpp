@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/error.hpp"
 #include "core/timing.hpp"
 #include "io/archive.hpp"
 #include "pavement/motion.hpp"
@@ -115,6 +116,15 @@ Eigen::Vector3d AirModel::Force_N() const {
 void AirModel::Regrid() {
   RegridReport report;
   fluid::Grid adapted = AdaptAirGrid(*solver_, result_.domain, case_.mesh.air_indicator, &report);
+  // Issue 9: a target the adaptation cannot reach ends the run, the air left as it was.
+  if (!report.converged && case_.run.on_adapt_failure == core::OnFailure::kStop)
+    throw core::NumericalError(fmt::format(
+        "air regrid at t = {:.6g} s (air step {}): the adaptation cannot reach its target of {} "
+        "cells: {}; the air is kept as before the regrid ({} cells); likely cause: "
+        "mesh.fluid_cells or mesh.air_h_min_mm out of the grid's reach for this domain "
+        "(run.on_adapt_failure = \"continue\" goes on with the closest grid, {} cells)",
+        report.time_s, result_.steps, result_.domain.target_cells, report.message,
+        report.cells_before, report.cells_after));
   auto next = std::make_unique<fluid::Solver>(std::move(adapted), solver_options_);
   TransferAirState(*solver_, *next);
   immersed_.reset();

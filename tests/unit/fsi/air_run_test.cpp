@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/case.hpp"
+#include "core/error.hpp"
 #include "fsi/air_run.hpp"
 
 namespace tpn::fsi {
@@ -31,6 +32,35 @@ TEST(AirRun, GridAdaptsWhileSettlingUntilATenthOfARevolutionBeforeRecording) {
   const AirRunResult recording = RunQuick(true);
   EXPECT_GE(recording.regrids.size(), 15U);
   EXPECT_GT(recording.regrids.back().time_s, 0.25 * recording.revolution_s);
+}
+
+TEST(AirRun, ARegridThatCannotReachItsTargetStopsTheRunUnlessAskedToGoOn) {
+  // Issue 9: with air_h_min_mm = 60 the quick grid's smallest cells (held at λ/10 = 34 mm) cap
+  // it at 22 984 cells, under the 30 000 target's tolerance: the first regrid (1/8 revolution)
+  // ends the run, the air as it was (20 332 cells); asked to go on, the run keeps the closest grid.
+  core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
+  c.mesh.air_h_min_m = 0.060;
+  AirRunOptions o;
+  o.on_road = false;
+  o.settle_revolutions = 0.3;
+  o.revolutions = 0.01;
+  o.progress_interval_s = 1e9;
+  try {
+    (void)RunAir(c, o);
+    FAIL() << "expected core::NumericalError";
+  } catch (const core::NumericalError& e) {
+    const std::string what = e.what();
+    for (const char* part :
+         {"air regrid at t = ", "the adaptation cannot reach its target of 30000 cells",
+          "the air is kept as before the regrid (20332 cells)", "likely cause",
+          "run.on_adapt_failure = \"continue\""})
+      EXPECT_NE(what.find(part), std::string::npos) << part << " in: " << what;
+  }
+  c.run.on_adapt_failure = core::OnFailure::kContinue;
+  const AirRunResult r = RunAir(c, o);
+  ASSERT_FALSE(r.regrids.empty());
+  EXPECT_FALSE(r.regrids.front().converged);
+  EXPECT_EQ(r.regrids.front().cells_after, 22984);
 }
 
 }  // namespace
