@@ -221,9 +221,9 @@ AnalysisSpec ReadAnalysis(const StudyReader& reader, const toml::table& t,
   a.columns = reader.Text(t, section, "columns", "");
   if (const std::string ref = reader.Text(t, section, "reference", ""); !ref.empty()) {
     a.reference = folder / ref;
-    if (!std::filesystem::is_regular_file(a.reference))
+    if (const std::string problem = core::RegularFileProblem(a.reference); !problem.empty())
       reader.Fail(t.get("reference"), section + ".reference", "\"" + ref + "\"",
-                  fmt::format("file not found ({})", a.reference.string()),
+                  fmt::format("{} ({})", problem, a.reference.string()),
                   "a CSV file relative to the study file");
   }
   for (const auto& [key, target] : {std::pair{"low_band_upper_Hz", &a.low_band_upper_Hz},
@@ -336,10 +336,8 @@ toml::table ParseTomlFile(const std::filesystem::path& file) {
 
 StudySpec LoadStudy(const std::filesystem::path& file) {
   StudyReader reader(file);
-  if (!std::filesystem::is_regular_file(file))
-    reader.Fail(nullptr, "", "",
-                std::filesystem::exists(file) ? "not a regular file" : "file not found",
-                "a study file (TOML), e.g. data/studies/speed_load.toml");
+  if (const std::string problem = core::RegularFileProblem(file); !problem.empty())
+    reader.Fail(nullptr, "", "", problem, "a study file (TOML), e.g. data/studies/speed_load.toml");
   const toml::table root = ParseTomlFile(file);
   reader.CheckKeys(root, "", {"study", "set", "designs", "analyses"});
   const auto* study = root.get_as<toml::table>("study");
@@ -357,9 +355,9 @@ StudySpec LoadStudy(const std::filesystem::path& file) {
     reader.Fail(study->get("base_case"), "study.base_case", "", "missing",
                 "a case file relative to the study file");
   s.base_case = folder / base;
-  if (!std::filesystem::is_regular_file(s.base_case))
+  if (const std::string problem = core::RegularFileProblem(s.base_case); !problem.empty())
     reader.Fail(study->get("base_case"), "study.base_case", "\"" + base + "\"",
-                fmt::format("file not found ({})", s.base_case.string()),
+                fmt::format("{} ({})", problem, s.base_case.string()),
                 "a case file relative to the study file");
   const std::string analysis = reader.Text(*study, "study", "analysis", "run");
   const std::pair<const char*, CaseAnalysis> analyses[] = {{"run", CaseAnalysis::kRun},

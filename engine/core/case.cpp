@@ -341,11 +341,12 @@ void CheckCrossKeys(Case& c) {
        {RunRule(c.run), PavementRule(c.pavement), MicrophoneNamesRule(c.microphones)})
     if (rule) Fail(c, rule->key, rule->value, rule->problem, rule->accepted);
   const auto folder = c.source_file.parent_path();
-  if (c.pavement.surface == Surface::kTextured && !c.pavement.texture_file.empty() &&
-      !std::filesystem::is_regular_file(folder / c.pavement.texture_file))
-    Fail(c, "pavement.texture_file", "\"" + c.pavement.texture_file + "\"",
-         fmt::format("file not found ({})", (folder / c.pavement.texture_file).string()),
-         "a profile CSV relative to the case file");
+  if (c.pavement.surface == Surface::kTextured && !c.pavement.texture_file.empty())
+    if (const std::string problem = RegularFileProblem(folder / c.pavement.texture_file);
+        !problem.empty())
+      Fail(c, "pavement.texture_file", "\"" + c.pavement.texture_file + "\"",
+           fmt::format("{} ({})", problem, (folder / c.pavement.texture_file).string()),
+           "a profile CSV relative to the case file");
 }
 
 }  // namespace
@@ -416,11 +417,13 @@ Case LoadCase(const std::filesystem::path& file) {
     c.microphones.push_back({"cpx_front", MicrophonePosition::kCpxFront});
   }
   const auto tire_path = file.parent_path() / c.tire.file;
-  if (!std::filesystem::is_regular_file(tire_path))
+  if (const std::string problem = RegularFileProblem(tire_path); !problem.empty())
     Fail(c, "tire.file", "\"" + c.tire.file.string() + "\"",
-         fmt::format("file not found ({})", tire_path.string()),
+         fmt::format("{} ({})", problem, tire_path.string()),
          "a tire file relative to the case file");
-  c.tire.file = std::filesystem::weakly_canonical(tire_path);  // reads back from anywhere
+  std::error_code ec;
+  c.tire.file = std::filesystem::weakly_canonical(tire_path, ec);  // reads back from anywhere
+  if (ec) c.tire.file = tire_path;
   c.tire_spec = LoadTireFile(tire_path);
   if (!c.source.Given("tire.width_mm")) c.tire.width_m = c.tire_spec.geometry.section_width_m;
   return c;

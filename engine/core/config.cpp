@@ -375,13 +375,21 @@ std::string ClosestName(const std::string& given, const std::vector<std::string>
   return best;
 }
 
+std::string RegularFileProblem(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return "file not found";
+  if (ec) return ec.message();
+  if (status.type() != std::filesystem::file_type::regular) return "not a regular file";
+  return "";
+}
+
 DocumentSource ReadDocument(const std::filesystem::path& file, DocumentSchema& schema) {
   Reader reader{file, schema, {file, {}}};
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
+  if (const std::string problem = RegularFileProblem(file); !problem.empty()) {
     InputErrorInfo info;
     info.file = file.string();
-    info.problem = std::filesystem::exists(file, ec) ? "not a regular file" : "file not found";
+    info.problem = problem;
     info.accepted = "a readable " + schema.kind + " (TOML)";
     throw InputError(info);
   }

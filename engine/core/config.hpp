@@ -72,6 +72,12 @@ struct DocumentSource {
 // Parses `file` and writes every key into the bound structs. Throws InputError.
 DocumentSource ReadDocument(const std::filesystem::path& file, DocumentSchema& schema);
 
+// What keeps `path` from being read as a file: "" when it is a regular file, else "file not
+// found", "not a regular file" or the system's reason ("File name too long"). Never throws: the
+// throwing std::filesystem queries turn a name the system refuses into an internal error, where
+// it is the user's bad input (found by fuzzing, issue 9).
+std::string RegularFileProblem(const std::filesystem::path& path);
+
 // The document with every key resolved: given values and defaults, each with its unit, as valid
 // TOML that reads back to the same result.
 std::string FormatResolved(const DocumentSchema& schema, const DocumentSource& source);

@@ -107,7 +107,7 @@ RunArgs ResumedArgs(const RunArgs& given) {
                         "checkpoint's case, options and folder");
   const std::filesystem::path file =
       std::filesystem::path(given.resume) / std::string(fsi::kCheckpointFileName);
-  if (!std::filesystem::is_regular_file(file)) {
+  if (!core::RegularFileProblem(file).empty()) {
     core::InputErrorInfo info;
     info.file = file.string();
     info.key = "--resume";

@@ -72,6 +72,10 @@ std::vector<BadInput> Table() {
          QuickCaseWith("file = \"../tires/piarc_smooth.toml\"", "file = \"nosuch.toml\"")}},
        "check case.toml",
        {"case.toml:11: key 'tire.file' = \"nosuch.toml\": file not found"}},
+      {"a file name the system refuses",  // found by fuzzing: it was an internal error (exit 4)
+       {{"case.toml", "[tire]\nfile = \"" + std::string(300, 'x') + ".toml\"\n"}},
+       "check case.toml",
+       {"case.toml:2: key 'tire.file' = \"xxx", ": File name too long (xxx"}},
       {"missing case file",
        {},
        "check nosuch.toml",
