@@ -904,6 +904,22 @@ void Solver::Step(double dt) {
   if (!(dt > 0 && std::isfinite(dt)))
     throw core::NumericalError(
         fmt::format("air step at t = {:.6g} s: time step {} s is not positive", time_s_, dt));
+  // The CFL bound, checked when the good state is copied (below): a step beyond the scheme's limit
+  // would blow up within a few steps, far from its cause. StableStep() is one pass over the cells,
+  // a small part of a step's work once in ten steps.
+  const bool copying = last_good_.density_kg_m3.size() != q_.density_kg_m3.size() ||
+                       steps_since_backup_ >= kBackupInterval;
+  if (copying) {
+    const double stable_s = StableStep();
+    const double courant = options_.courant * dt / stable_s;
+    if (courant > kCourantLimit)
+      throw core::NumericalError(fmt::format(
+          "air step at t = {:.6g} s: CFL bound exceeded: dt = {:.3g} s is a Courant number of "
+          "{:.2f}, above the scheme's stability limit {:.1f} (stable step {:.3g} s at Courant "
+          "number {:g}); likely cause: the flow sped up faster than the step was renewed, or a "
+          "step imposed from outside the solver; the state (t = {:.6g} s) is kept",
+          time_s_, dt, courant, kCourantLimit, stable_s, options_.courant, time_s_));
+  }
   // Keep a state in case a step fails: a parallel copy of whole padded planes every
   // kBackupInterval steps (a tenth of a step's memory traffic each time), so the state kept is at
   // most that many steps old.

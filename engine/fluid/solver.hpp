@@ -144,8 +144,14 @@ class Solver {
   [[nodiscard]] double StableStep() const;
   // One Runge–Kutta step of dt, then the filter. Throws core::NumericalError (naming the time,
   // the cell and the quantity) if the density becomes non-finite or negative; the solver is then
-  // back at the last good state, at most 10 steps old (its time is Time_s()).
+  // back at the last good state, at most 10 steps old (its time is Time_s()). At the first step
+  // and with every copy of the good state (every 10 steps), dt is checked against the flow's
+  // stable step: a Courant number above the scheme's limit (kCourantLimit) is refused with a
+  // core::NumericalError before the step, the state unchanged.
   void Step(double dt);
+  // The Courant number dt·Σ_d (|u_d| + c)/h_d beyond which the scheme is unstable: the RK's
+  // imaginary-axis bound 3.34 over the stencil's peak wavenumber 1.67 (SolverOptions::courant).
+  static constexpr double kCourantLimit = 2.0;
 
   [[nodiscard]] double Time_s() const { return time_s_; }
   void SetTime(double t) { time_s_ = t; }

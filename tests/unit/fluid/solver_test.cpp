@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "fluid/solver.hpp"
@@ -177,6 +179,30 @@ TEST(Solver, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_TRUE(same_bits(a.density_kg_m3, b.density_kg_m3));
   for (std::size_t c = 0; c < 3; ++c)
     EXPECT_TRUE(same_bits(a.momentum_kg_m2_s[c], b.momentum_kg_m2_s[c]));
+}
+
+TEST(Solver, AStepBeyondTheCflBoundIsRefusedNamingItsCourantNumberAndTheStateIsKept) {
+  // Issue 9: the scheme is stable up to a Courant number of 2 (Solver::kCourantLimit); three
+  // stable steps (the default Courant number 1) are refused before anything moves.
+  SolverOptions o;
+  Solver s(Box(6), o);
+  s.SetUniform(0.0, Eigen::Vector3d(20.0, 0.0, 0.0));
+  const double stable_s = s.StableStep();
+  const std::vector<double> before = s.state().density_kg_m3;
+  try {
+    s.Step(3.0 * stable_s);
+    FAIL() << "expected core::NumericalError";
+  } catch (const core::NumericalError& e) {
+    const std::string what = e.what();
+    for (const char* part : {"air step at t = 0 s: CFL bound exceeded", "Courant number of 3.00",
+                             "above the scheme's stability limit 2.0", "likely cause"})
+      EXPECT_NE(what.find(part), std::string::npos) << part << " in: " << what;
+  }
+  EXPECT_EQ(s.Time_s(), 0.0);
+  EXPECT_EQ(s.state().density_kg_m3, before);
+  // Up to the limit the step is taken.
+  EXPECT_NO_THROW(s.Step(1.9 * stable_s));
+  EXPECT_GT(s.Time_s(), 0.0);
 }
 
 TEST(Solver, FailureAfterGoodStepsReturnsToTheLastBackup) {
