@@ -11,7 +11,7 @@ set(tpn_fuzz_targets
 
 add_library(tpn_fuzz_input STATIC fuzz_input.cpp)
 target_compile_definitions(tpn_fuzz_input PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tpn_fuzz_input PRIVATE tpn_build_flags)
+target_link_libraries(tpn_fuzz_input PUBLIC tpn::core PRIVATE tpn_build_flags)
 
 foreach(entry IN LISTS tpn_fuzz_targets)
   string(REPLACE " " ";" parts "${entry}")

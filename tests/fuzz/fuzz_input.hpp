@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <string_view>
 
+#include "core/error.hpp"
+
 namespace tpn::fuzz {
 
 // The input's bytes written to `relative` (e.g. "cases/fuzz_input.toml") under a scratch copy of
@@ -19,6 +21,19 @@ namespace tpn::fuzz {
 // case finds "../tires/piarc_smooth.toml" and a fuzzed study its base case. Returns the path.
 std::filesystem::path WriteScratchInput(std::string_view relative, const std::uint8_t* data,
                                         std::size_t size);
+
+// The body of every target: the input written to `relative`, then read(path), which may return
+// anything or throw core::InputError; whatever else it throws escapes.
+template <class Read>
+int ReadAcceptingOnlyInputErrors(std::string_view relative, const std::uint8_t* data,
+                                 std::size_t size, const Read& read) {
+  const std::filesystem::path path = WriteScratchInput(relative, data, size);
+  try {
+    read(path);
+  } catch (const core::InputError&) {
+  }
+  return 0;
+}
 
 }  // namespace tpn::fuzz
 

@@ -55,7 +55,11 @@ std::string Source(const std::string& relative) {
   return (fs::path(TPN_SOURCE_DIR) / relative).string();
 }
 
-int RunUntilFileAppears(const std::string& command, const fs::path& file) {
+namespace {
+
+// Runs the shell `command`, polling `stop` every 2 ms; kills it (SIGKILL) once `stop` holds.
+template <class Stop>
+int RunUntil(const std::string& command, const Stop& stop) {
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
@@ -63,7 +67,7 @@ int RunUntilFileAppears(const std::string& command, const fs::path& file) {
   }
   int raw = 0;
   if (pid < 0) return raw;
-  while (!fs::exists(file)) {
+  while (!stop()) {
     if (waitpid(pid, &raw, WNOHANG) == pid) return raw;
     usleep(2000);
   }
@@ -72,22 +76,15 @@ int RunUntilFileAppears(const std::string& command, const fs::path& file) {
   return raw;
 }
 
+}  // namespace
+
+int RunUntilFileAppears(const std::string& command, const fs::path& file) {
+  return RunUntil(command, [&] { return fs::exists(file); });
+}
+
 int RunAndKillAfter(const std::string& command, double seconds) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int raw = 0;
-  if (pid < 0) return raw;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &raw, WNOHANG) == pid) return raw;
-    usleep(2000);
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &raw, 0);
-  return raw;
+  return RunUntil(command, [&] { return std::chrono::steady_clock::now() >= end; });
 }
 
 std::vector<double> KillDelays(unsigned seed, int count, double low_s, double high_s) {
