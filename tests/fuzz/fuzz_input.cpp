@@ -38,7 +38,7 @@ std::filesystem::path MakeScratch() {
 std::filesystem::path WriteScratchInput(std::string_view relative, const std::uint8_t* data,
                                         std::size_t size) {
   static const std::filesystem::path scratch = MakeScratch();
-  const std::filesystem::path path = scratch / relative;
+  std::filesystem::path path = scratch / relative;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   out.close();

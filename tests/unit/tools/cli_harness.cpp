@@ -90,8 +90,8 @@ int RunAndKillAfter(const std::string& command, double seconds) {
 std::vector<double> KillDelays(unsigned seed, int count, double low_s, double high_s) {
   std::mt19937 generator(seed);
   std::uniform_real_distribution<double> delay(low_s, high_s);
-  std::vector<double> out;
-  for (int k = 0; k < count; ++k) out.push_back(delay(generator));
+  std::vector<double> out(static_cast<std::size_t>(count));
+  for (double& d : out) d = delay(generator);
   return out;
 }
 
@@ -103,10 +103,13 @@ std::string ReadFile(const fs::path& path) {
 }
 
 std::string FirstDifference(const fs::path& a, const fs::path& b) {
-  const std::string x = ReadFile(a), y = ReadFile(b);
+  const std::string x = ReadFile(a);
+  const std::string y = ReadFile(b);
   if (x == y) return "";
-  std::istringstream xs(x), ys(y);
-  std::string lx, ly;
+  std::istringstream xs(x);
+  std::istringstream ys(y);
+  std::string lx;
+  std::string ly;
   for (int line = 1;; ++line) {
     const bool more_x = static_cast<bool>(std::getline(xs, lx));
     const bool more_y = static_cast<bool>(std::getline(ys, ly));
