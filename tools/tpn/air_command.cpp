@@ -120,6 +120,7 @@ int RunAirCommand(const AirArgs& args) {
   PrintLevels(r, analyses);
   fmt::print(
       "\n{} steps of {:.2e} s on {} cells in {:.1f} s; total {:.1f} s; wrote {}/summary.json, "
+      "timings.json, "
       "probes.csv, spectra.csv, forces.csv{}{}\n",
       r.steps, r.mean_step_s, r.cells, r.air_s, total_s, out.string(),
       r.spl_map ? ", spl_map.csv|svg" : "", r.snapshots.empty() ? "" : ", fields/air.pvd");
@@ -135,7 +136,8 @@ Runner AddAirCommand(CLI::App& app) {
       "footprint's shape at the load (or, with --in-air, the unloaded tire lifted off the road)\n"
       "turned at ω = V/r_e, the road moving under it, slightly compressible LES of the air with\n"
       "an absorbing sponge and an adapted grid (Eq 4.21–4.25). Writes probes.csv, spectra.csv,\n"
-      "forces.csv, summary.json, spl_map.csv|svg (--spl-map) and fields/air.pvd (--snapshots).");
+      "forces.csv, summary.json, timings.json, spl_map.csv|svg (--spl-map) and fields/air.pvd "
+      "(--snapshots).");
   auto a = std::make_shared<AirArgs>();
   cmd->add_option("CASE", a->case_file, "Case file (TOML)")->required();
   cmd->add_option("--revolutions", a->revolutions, "Revolutions recorded (default: the case's)");

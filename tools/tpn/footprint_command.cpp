@@ -276,7 +276,8 @@ int RunFootprint(FootprintArgs args) {
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print(
-      "\ntotal {:.2f} s; wrote {}/footprints.csv, summary.json, footprint_<load>.csv|svg|vtu\n",
+      "\ntotal {:.2f} s; wrote {}/footprints.csv, summary.json, timings.json, "
+      "footprint_<load>.csv|svg|vtu\n",
       total_s, out.string());
   return 0;
 }
@@ -290,7 +291,7 @@ Runner AddFootprintCommand(CLI::App& app) {
       "up under it until the axle load matches each --load-N (load control to 0.05 %), with\n"
       "Coulomb friction (operating.friction). Length, width and area come from the\n"
       "interpolated edge of the contact region. Writes footprints.csv (load_N, length_mm,\n"
-      "width_mm, area_mm2, peak_kPa, mean_kPa), summary.json, and per load\n"
+      "width_mm, area_mm2, peak_kPa, mean_kPa), summary.json, timings.json, and per load\n"
       "footprint_<load>N.csv (stresses per node), .svg (vertical stress map) and .vtu.");
   auto a = std::make_shared<FootprintArgs>();
   cmd->add_option("CASE", a->case_file, "Case file (TOML)")->required();

@@ -250,6 +250,7 @@ int RunRoll(RollArgs args) {
       100 * r.fz_smoothed_fluctuation);
   fmt::print(
       "total {:.1f} s; wrote {}/forces.csv, tread_motion.csv, patch.csv, summary.json, "
+      "timings.json, "
       "fields/roll.pvd\n",
       total_s, out.string());
   return 0;
@@ -263,7 +264,7 @@ Runner AddRollCommand(CLI::App& app) {
       "The rolling tire in time: static footprint at the load, then explicit dynamics with the\n"
       "pavement moving under the fixed axle (straight or turning), the rim free (free rolling,\n"
       "S = 0) or driven at the slip ratio's ω. Writes forces.csv, tread_motion.csv, patch.csv,\n"
-      "summary.json and fields/roll.pvd (ParaView).");
+      "summary.json, timings.json and fields/roll.pvd (ParaView).");
   auto a = std::make_shared<RollArgs>();
   cmd->add_option("CASE", a->case_file, "Case file (TOML)")->required();
   cmd->add_option("--revolutions", a->revolutions, "Revolutions recorded (default: the case's)");

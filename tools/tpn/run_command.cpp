@@ -342,8 +342,8 @@ int RunRunCommand(const RunArgs& given) {
         "and left out of the levels without the tones\n",
         tones.front().frequency_Hz);
   fmt::print(
-      "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, spectra.csv, probes.csv, "
-      "{}air_forces.csv{}{}, report.html\nreport: {}\n",
+      "{} air steps on {} cells; total {:.1f} s; wrote {}/summary.json, timings.json, spectra.csv, "
+      "probes.csv, {}air_forces.csv{}{}, report.html\nreport: {}\n",
       air.steps, air.cells, total_s, out.string(), coupled ? "forces.csv, footprint.csv, " : "",
       air.spl_map ? ", spl_map.csv|svg" : "", air.snapshots.empty() ? "" : ", fields/air.pvd",
       (std::filesystem::absolute(out) / "report.html").lexically_normal().string());
@@ -361,7 +361,7 @@ Runner AddRunCommand(CLI::App& app) {
       "for run.settle_revolutions),\n"
       "then run.revolutions recorded at the microphones. Writes summary.json (every level also\n"
       "without the element-passing tones of the mesh), spectra.csv (the tones marked), "
-      "probes.csv,\n"
+      "probes.csv, timings.json,\n"
       "forces.csv, air_forces.csv, footprint.csv,\n"
       "spl_map.csv|svg (--spl-map), fields/air.pvd (--snapshots) and report.html (one page\n"
       "with every plot; `tpn report DIR` remakes it). A case with operating.in_air = true turns\n"
