@@ -47,7 +47,8 @@ TEST(RollingFaults, ANodePushedThroughTheRoadEndsTheRunNamingStepNodeDepthAndCau
   // 5 kN pressing the lowest tread node down (as a wrong air traction would): its penalty spring
   // (ε_N A ≈ 0.67 MN/m) lets it 7.5 mm into the road within a few steps.
   const structure::TireStructure& tire = QuickTire();
-  RollingRun run(tire, pavement::Surface::Smooth(), RollingSetup{}, ShortRoll());
+  const pavement::Surface road = pavement::Surface::Smooth();  // RollingRun keeps a reference
+  RollingRun run(tire, road, RollingSetup{}, ShortRoll());
   std::size_t lowest = 0;
   for (std::size_t i = 0; i < tire.mesh.nodes_m.size(); ++i)
     if (tire.mesh.nodes_m[i].z() < tire.mesh.nodes_m[lowest].z()) lowest = i;
