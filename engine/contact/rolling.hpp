@@ -199,10 +199,19 @@ using RollingProgress = std::function<void(const std::string&)>;
 // partitioned coupling repeats a step under a new air traction (Eq 4.17–4.18).
 class RollingRun {
  public:
-  // Stage 1 (the static footprint) and the explicit model. Throws as Roll does.
+  // Stage 1 (the static footprint) and the explicit model. Throws as Roll does. The run keeps
+  // `tire` and `surface` by reference, so both must outlive it.
   RollingRun(const structure::TireStructure& tire, const pavement::Surface& surface,
              const RollingSetup& setup, const RollingOptions& options,
              RollingProgress progress = {});
+  // A temporary tire or surface would die at the end of the statement and leave the run reading
+  // freed memory (AddressSanitizer found it twice in tests); these make that a compile error.
+  RollingRun(structure::TireStructure&& tire, const pavement::Surface& surface,
+             const RollingSetup& setup, const RollingOptions& options,
+             RollingProgress progress = {}) = delete;
+  RollingRun(const structure::TireStructure& tire, pavement::Surface&& surface,
+             const RollingSetup& setup, const RollingOptions& options,
+             RollingProgress progress = {}) = delete;
   RollingRun(const RollingRun&) = delete;
   RollingRun& operator=(const RollingRun&) = delete;
   ~RollingRun();

@@ -211,7 +211,8 @@ TEST(Rolling, RewindRepeatsAStepExactlyAndAnExternalLoadChangesIt) {
   // The two-way coupling repeats a step from its mark (RollingRun::Mark/Rewind): the repeat must
   // be the same step to the last bit, and a load added on the shell must change it.
   RollingSetup setup;
-  RollingRun run(QuickTire(), pavement::Surface::Smooth(), setup, Options(0.7, 0.05, 0.0));
+  const pavement::Surface road = pavement::Surface::Smooth();  // the run keeps it by reference
+  RollingRun run(QuickTire(), road, setup, Options(0.7, 0.05, 0.0));
   for (int n = 0; n < 20; ++n) {
     run.Step();
     run.Accept();
