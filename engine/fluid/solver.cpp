@@ -439,8 +439,11 @@ namespace {
 // AVX2, and the loader picks the one the CPU runs (function multiversioning; CI machines are
 // unknown, so no -march). AVX2 without FMA performs the same IEEE operations on twice the lanes,
 // so both give bit-identical results. Clang 14 (`make fuzz`) cannot clone a noinline function:
-// there they are compiled once, for the baseline.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
+// there they are compiled once, for the baseline. So are they under ThreadSanitizer (`make
+// test-tsan`): the loader runs the clones' resolvers before the TSan runtime is set up, and every
+// program linking them crashed at start.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && \
+    !defined(__SANITIZE_THREAD__)
 #define TPN_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define TPN_ROW_KERNEL
