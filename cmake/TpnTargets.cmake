@@ -32,7 +32,8 @@ endfunction()
 # its tests never run at the same time (they share a folder). COST: ctest -j starts costlier tests
 # first; on a clean clone (no timings yet) a long test given none starts in number order, late,
 # and then runs alone at the end. TIMEOUT: the test's own limit, in place of the default that
-# `make test` gives ctest (--timeout 600).
+# `make test` gives ctest (--timeout 600). LABELS parallel: the suite tests a module with parallel
+# code; `make test-tsan` builds and runs these (target parallel_unit_tests, ctest -L parallel).
 function(tpn_add_gtest)
   cmake_parse_arguments(ARG "" "NAME;PREFIX;RESOURCE_LOCK;COST;TIMEOUT" "SOURCES;DEPS;LABELS"
                         ${ARGN})
@@ -48,9 +49,17 @@ function(tpn_add_gtest)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main tpn_build_flags)
+  # tests/ is an include root for the shared test support ("support/sanitizers.hpp").
+  target_include_directories(${ARG_NAME} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${ARG_NAME} PRIVATE TPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  TPN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if("parallel" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY TPN_PARALLEL_TEST_TARGETS ${ARG_NAME})
+  endif()
   include(GoogleTest)
+  # The labels go on the folder, which gives them to every test in it: gtest_discover_tests
+  # flattens a list given in PROPERTIES, so a second label would be lost.
+  set_property(DIRECTORY APPEND PROPERTY LABELS ${ARG_LABELS})
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}"
-                       PROPERTIES LABELS "${ARG_LABELS}" ${lock})
+                       PROPERTIES ${lock})
 endfunction()

@@ -23,6 +23,7 @@
 #include "core/case.hpp"
 #include "fsi/air_run.hpp"
 #include "fsi/coupled_run.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::fsi {
 namespace {
@@ -111,6 +112,10 @@ const Levels& InAir(double speed_kmh) {
 }
 
 TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "55 s in Release; CoupledRun.* and AirRun.* run the coupled and in-air runs "
+                    "under the sanitizers";
+  }
   // Thesis Fig 4.26: with contact the leading and trailing edges are 27–30 dB louder than the
   // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear. tpn: 56.0
   // against 26.0 dB(A), +30.0 dB (with 0.25 revolution settled: 60.9 against 35.6, +25.3, the

@@ -19,6 +19,7 @@
 #include "core/case.hpp"
 #include "pavement/surface.hpp"
 #include "structure/tire_structure.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::contact {
 namespace {
@@ -45,6 +46,10 @@ RollingResult RollQuick(RollingSetup setup, double friction = 0.7, double mass_s
 constexpr double kSlowScaling = 4.0;
 
 TEST(RollingValidation, FreeRollingAt10kmhAndLongitudinalForceAgainstOmega) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "17 s in Release; Rolling.* (verification) run the same rolling contact under "
+                    "the sanitizers";
+  }
   RollingSetup free;
   free.speed_m_s = 10.0 / 3.6;
   free.load_N = 2000.0;

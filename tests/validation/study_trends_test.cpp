@@ -45,6 +45,7 @@
 
 #include "cli_harness.hpp"
 #include "io/csv_table.hpp"
+#include "support/sanitizers.hpp"
 
 namespace {
 
@@ -193,6 +194,10 @@ const std::string kRear = "microphones.cpx_rear.overall_dBA_without_tones";
 const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
 
 TEST(StudyTrends, EveryCaseSeparatedItsTones) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "its study of 8 coupled runs takes 450 s in Release; TpnStudyCli.* and "
+                    "CoupledRun.* run the study runner and the coupled run under the sanitizers";
+  }
   // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
   // case, so no level below carries their leakage.
   ASSERT_EQ(Study().cases.size(), 8U);
@@ -231,6 +236,10 @@ TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
 }
 
 TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP()
+        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+  }
   // Thesis §6.5 (Figs 6.14–6.16) and Ejsmont & Sandberg: cornering is louder than straight
   // rolling. Checked: the left cornering level (the mean over its two radii) at least 0.1 dB (the
   // resolution levels are reported at) above straight, and the road pushing the tire towards the
@@ -269,6 +278,10 @@ TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
 }
 
 TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP()
+        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+  }
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8:
   // 25–45), and they rise with speed (Table 7.4). Checked: rising from 50 to 70 to 90 km/h, and
   // B by least squares over the three within 27…46. tpn: 55.00 / 55.99 / 62.88 dB(A), B = 29.6
@@ -315,6 +328,10 @@ TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
 }
 
 TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP()
+        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+  }
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
   // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.63 against 55.99 dB(A) (+0.64 dB), under the
   // scatter of a one-revolution level: consistent with the thesis, not a resolved effect. (With

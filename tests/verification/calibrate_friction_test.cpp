@@ -18,11 +18,16 @@
 #include "calibrate/friction_search.hpp"
 #include "calibrate/noise_level.hpp"
 #include "core/case.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::calibrate {
 namespace {
 
 TEST(FrictionCalibration, FindsAFrictionThatReproducesALevelTheModelMadeAtAKnownFriction) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "66 s in Release; FrictionSearch.* and CoupledRun.* run the search and the "
+                    "coupled run under the sanitizers";
+  }
   const core::Case c =
       core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");
   NoiseLevelOptions lo;

@@ -18,6 +18,7 @@
 #include "contact/rolling.hpp"
 #include "core/case.hpp"
 #include "core/tire_file.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::calibrate {
 namespace {
@@ -25,6 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(CalibrationIdentifiability, FootprintsOfKnownConstantsGiveBackTheConstantsTheyDetermine) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "85 s in Release; Calibration/EveryMethod.*/ga and the FootprintObjective "
+                    "tests run the same objective and search under the sanitizers";
+  }
   core::Case c = core::LoadCase(fs::path(TPN_SOURCE_DIR) / "data/cases/standard_70kmh.toml");
   c.mesh.preset = core::MeshPreset::kQuick;
   c.mesh.patch_grading = 0.6;

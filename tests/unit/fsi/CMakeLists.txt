@@ -8,4 +8,4 @@ tpn_add_gtest(NAME unit_fsi
     rolling_surface_test.cpp
     coupled_run_test.cpp
   DEPS tpn::fsi tpn::acoustics tpn::contact tpn::fluid tpn::remesh tpn::structure tpn::tire tpn::core
-  LABELS unit)
+  LABELS unit parallel)

@@ -6,6 +6,7 @@
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "fsi/air_run.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::fsi {
 namespace {
@@ -23,6 +24,10 @@ AirRunResult RunQuick(bool adapt_while_recording) {
 }
 
 TEST(AirRun, GridAdaptsWhileSettlingUntilATenthOfARevolutionBeforeRecording) {
+  if (tpn::testing::kThreadSanitizedBuild) {
+    GTEST_SKIP() << "8 s in Release; AirRun.ARegridThatCannotReachItsTarget* regrids the air under "
+                    "ThreadSanitizer";
+  }
   // Regrids at 1/8 revolution and every 0.01 after it: 0.125, 0.135, 0.145 fall before
   // 0.25 − 0.1 = 0.15; by default none later (each transfer is heard as a click).
   const AirRunResult settling = RunQuick(false);

@@ -10,11 +10,16 @@
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "fsi/coupled_run.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::fsi {
 namespace {
 
 TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
+  if (tpn::testing::kThreadSanitizedBuild) {
+    GTEST_SKIP() << "12 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
+                    "coupled step graph under ThreadSanitizer";
+  }
   // The quick tire's 24 faceted stations strike the road at N ω/2π ≈ 224 Hz. That tone and its
   // harmonics are the numerical artefact DESIGN.md §5 (e) names. On this mesh they dominate
   // what the structure gives the air: the loudest band of the band 100–1000 Hz at the CPX rear
@@ -54,6 +59,10 @@ TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
 }
 
 TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStructure) {
+  if (tpn::testing::kThreadSanitizedBuild) {
+    GTEST_SKIP() << "11 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
+                    "coupled step graph under ThreadSanitizer";
+  }
   // run.structure_settle_revolutions: the structure rolls 0.25 revolution alone, then the air
   // starts, settles 0.1 and records 0.05 revolution. One-way the air does not act on the
   // structure, so its recorded forces are those of a run that settles all 0.35 revolution with
@@ -92,6 +101,10 @@ TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStruct
 }
 
 TEST(CoupledRun, TwoWayConvergesEachStepAndStaysCloseToOneWay) {
+  if (tpn::testing::kThreadSanitizedBuild) {
+    GTEST_SKIP() << "7 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
+                    "two-way step graph under ThreadSanitizer";
+  }
   // The air's traction on the shell (a few pascals against 190 kPa inflation) must barely move
   // the structure: the partitioned iteration (Eq 4.17–4.20 at 0.1 %) converges in every step in
   // a few iterations, and the level at the CPX rear microphone is that of the one-way run within

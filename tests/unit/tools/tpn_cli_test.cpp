@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli_harness.hpp"
+#include "support/sanitizers.hpp"
 
 namespace {
 
@@ -271,6 +272,10 @@ TEST(TpnCli, AirRefusesABandTheMeshCannotCarryAndWritesNothing) {
 }
 
 TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "17 s in Release; TpnCli.RunTwoWay* and TpnCli.RunOfTheStandardCase* run the "
+                    "same command under the sanitizers";
+  }
   Scratch s("run_quick");
   const std::string args = "run '" + Source("data/cases/quick_70kmh.toml") +
                            "' --revolutions 0.05 --settle-revolutions 0.25 --out ";
@@ -378,6 +383,10 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
 }
 
 TEST(TpnCli, RunKilledAfterACheckpointAndAtRandomMomentsResumesToTheUninterruptedRun) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "19 s in Release; TpnCli.RunTwoWay* and the checkpoint tests of unit_fsi run "
+                    "its code under the sanitizers";
+  }
   // The quick case rolled 0.5 revolution by the structure alone, then 0.25 + 0.05 with the air
   // (≈ 2150 structure steps of 40 µs; the air starts at step ≈ 1346 and regrids at ≈ 1682), once
   // straight through and once killed (SIGKILL) as soon as its first checkpoint has appeared
@@ -1093,6 +1102,11 @@ TEST(TpnCli, CalibrateStiffnessWritesTheTireHistoryComparisonAndReport) {
 }
 
 TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationAndAtRandomMomentsResumesToTheSameAnswer) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP()
+        << "25 s in Release; TpnCli.CalibrateStiffnessWritesTheTireHistory* and "
+           "GeneticSearch.OneAndTwoThreads* run the search and its resume under the sanitizers";
+  }
   // Issue 7: resumable from the last completed generation. Killed (SIGKILL) as soon as the first
   // checkpoint (after the initial population) is written, then resumed and killed again at three
   // moments drawn (seed 4, issue 9), and resumed to the end: the same constants as an
@@ -1187,6 +1201,10 @@ std::string FrictionArgs(const std::string& out) {
 }
 
 TEST(TpnCli, CalibrateFrictionKilledAfterARunResumesWithoutRepeatingItAndReportsNoMatch) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "45 s in Release; FrictionSearch.* and "
+                    "TpnCli.CalibrateFrictionRejectsBadInputs* run its code under the sanitizers";
+  }
   // Issue 7: every evaluation is reported and kept; a killed search resumes from the levels it
   // computed; a level out of reach ends with exit 1 and the closest friction named.
   Scratch s("friction_resume");
