@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages tpn needs that are not installed yet; does nothing when all are.
 # Used by `make run`, `make test` and `make bench`; `make fuzz` calls it as `install_deps.sh fuzz`,
-# which adds clang and its libFuzzer runtime. Needs root (or sudo) only when something is missing.
+# which adds clang and its libFuzzer runtime, and `make test-tsan` as `install_deps.sh tsan`, which
+# adds what tools/build_tsan_onetbb.sh needs to fetch and unpack oneTBB's source. Needs root (or sudo) only when something is missing.
 set -euo pipefail
 
 packages=(
@@ -13,9 +14,10 @@ packages=(
   # tests/browser renders report.html in headless Chromium and decodes its PNG screenshots
   chromium zlib1g-dev
 )
-if [ "${1:-}" = "fuzz" ]; then
-  packages+=(clang-14 libclang-rt-14-dev)
-fi
+case "${1:-}" in
+  fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+  tsan) packages+=(curl xz-utils) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

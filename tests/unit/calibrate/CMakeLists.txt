@@ -8,4 +8,4 @@ tpn_add_gtest(NAME unit_calibrate
     methods_test.cpp
     friction_search_test.cpp
   DEPS tpn::calibrate tpn::tire tpn::core fmt::fmt TBB::tbb
-  LABELS unit)
+  LABELS unit parallel)

@@ -6,4 +6,4 @@ tpn_add_gtest(NAME unit_fluid
     solver_test.cpp
     immersed_test.cpp
   DEPS tpn::fluid tpn::core
-  LABELS unit)
+  LABELS unit parallel)

@@ -3,4 +3,4 @@ tpn_add_gtest(NAME unit_graph
   SOURCES
     step_graph_test.cpp
   DEPS tpn::graph tpn::core
-  LABELS unit)
+  LABELS unit parallel)

@@ -4,4 +4,4 @@ tpn_add_gtest(NAME unit_remesh
     criterion_test.cpp
     transfer_test.cpp
   DEPS tpn::remesh tpn::core
-  LABELS unit)
+  LABELS unit parallel)

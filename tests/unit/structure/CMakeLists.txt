@@ -15,4 +15,4 @@ tpn_add_gtest(NAME unit_structure
     geometric_stiffness_test.cpp
     tire_structure_test.cpp
   DEPS tpn::structure tpn::io tpn::tire tpn::core TBB::tbb
-  LABELS unit)
+  LABELS unit parallel)

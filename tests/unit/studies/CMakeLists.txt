@@ -6,4 +6,4 @@ tpn_add_gtest(NAME unit_studies
     report_test.cpp
     study_test.cpp
   DEPS tpn::studies tpn::core fmt::fmt TBB::tbb nlohmann_json::nlohmann_json
-  LABELS unit)
+  LABELS unit parallel)

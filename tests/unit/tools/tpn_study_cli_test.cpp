@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli_harness.hpp"
+#include "support/sanitizers.hpp"
 
 namespace {
 
@@ -50,7 +51,15 @@ TEST(TpnStudyCli, UnderMpirunTwoRanksShareTheCasesAndGiveTheSerialResults) {
   ASSERT_EQ(serial.status, 0) << serial.out << serial.err;
   EXPECT_NE(serial.out.find("4 cases: 4 ok, 0 failed"), std::string::npos) << serial.out;
   // As root in CI, OpenMPI needs --allow-run-as-root; 2 slots on any machine: --oversubscribe.
-  std::string command = "'";
+  std::string command;
+  if (tpn::testing::kSanitizedBuild) {
+    // OpenMPI leaves blocks of its own unfreed, which LeakSanitizer can match to OpenMPI's
+    // libraries (tests/support/lsan_suppressions.txt) only with the slow unwinder.
+    command +=
+        "ASAN_OPTIONS=\"$ASAN_OPTIONS:fast_unwind_on_malloc=0\" "
+        "OMPI_MCA_mca_base_component_disable_dlclose=1 ";
+  }
+  command += "'";
   command += TPN_MPIEXEC;
   command += "' --allow-run-as-root --oversubscribe -n 2 '";
   command += TPN_EXECUTABLE;
@@ -134,6 +143,10 @@ TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
 }
 
 TEST(TpnStudyCli, AHundredCasesWithTenFailingFinishEveryGoodCaseAndReportEveryFailure) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "24 s in Release; TpnStudyCli.AFailingCaseIsRecorded* runs the same failure "
+                    "handling under the sanitizers";
+  }
   // Issue 9's stress study: 100 footprint cases of the quick tire, 90 that converge (10 loads ×
   // 9 inflation pressures; 2400 N at 250 kPa needs its load increment cut in two) and 10 given a
   // load the quick shell cannot carry (20 000 N at 50 … 140 kPa: "rotated by more than 90°",
