@@ -14,26 +14,15 @@
 
 namespace tpn::testing {
 
+// GCC's macros (clang, which `make fuzz` uses, does not build these suites).
 #if defined(__SANITIZE_THREAD__)
 inline constexpr bool kThreadSanitizedBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-inline constexpr bool kThreadSanitizedBuild = true;
-#else
-inline constexpr bool kThreadSanitizedBuild = false;
-#endif
 #else
 inline constexpr bool kThreadSanitizedBuild = false;
 #endif
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 inline constexpr bool kSanitizedBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-inline constexpr bool kSanitizedBuild = true;
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
 #else
 inline constexpr bool kSanitizedBuild = false;
 #endif
