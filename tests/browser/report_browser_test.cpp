@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "page_check.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn::browser {
 namespace {
@@ -73,6 +74,10 @@ using ReportInChromium = BrowserTest;
 using PageCheck = BrowserTest;
 
 TEST_F(ReportInChromium, RealRunShowsEveryPlotWithoutConsoleMessages) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "5 s in Release; TpnCli.RunTwoWay* and TpnCli.ReportRemakesThePage* run and "
+                    "report under the sanitizers, and the page checks here need no run";
+  }
   ASSERT_TRUE(HaveChromium()) << MissingChromium();
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path out = dir_ / "run";

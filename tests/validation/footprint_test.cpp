@@ -24,6 +24,7 @@
 #include "core/case.hpp"
 #include "pavement/surface.hpp"
 #include "structure/tire_structure.hpp"
+#include "support/sanitizers.hpp"
 
 namespace tpn {
 namespace {
@@ -44,6 +45,9 @@ double RelativeError(double computed, double reference) {
 }
 
 TEST(FootprintValidation, Table34LengthWidthAreaAt190kPa) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "8 s in Release; SolveFootprints.* run the same solver under the sanitizers";
+  }
   // Table 3.4, measured (Andrén & Jolkin 2003).
   const Measured measured[] = {
       {1980, 110, 75, 7800}, {2920, 130, 90, 11000}, {3980, 162, 99, 14000}};
@@ -90,6 +94,9 @@ TEST(FootprintValidation, Table34LengthWidthAreaAt190kPa) {
 }
 
 TEST(FootprintValidation, Section53AreaAndPeakStressesAt4980N200kPa) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "9 s in Release; SolveFootprints.* run the same solver under the sanitizers";
+  }
   const core::Case c = GradedStandardCase("contact_stress_40kmh.toml");  // Table 5.1
   ASSERT_DOUBLE_EQ(c.tire.inflation_Pa, 200e3);
   const structure::TireStructure tire = structure::BuildTireStructure(c);

@@ -97,6 +97,10 @@ TEST(RollingValidation, FreeRollingAt10kmhAndLongitudinalForceAgainstOmega) {
 }
 
 TEST(RollingValidation, SlipChangesTheTractionStronglyAndTheVerticalStressBarely) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "6 s in Release; Rolling.* (verification) run the same rolling contact under "
+                    "the sanitizers";
+  }
   // Figs 5.8–5.12 (Table 5.1 point: 40 km/h, 4980 N; μ = 0.7 here so that S = ±0.4 is not all
   // sliding at μ = 0.2): the vertical stress along the patch hardly changes with the slip ratio,
   // the longitudinal traction changes strongly.
@@ -145,6 +149,10 @@ TEST(RollingValidation, SlipChangesTheTractionStronglyAndTheVerticalStressBarely
 }
 
 TEST(RollingValidation, CorneringForceAgainstSlipAngle) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "6 s in Release; Rolling.SlipAngleGivesALateralForce* runs the same cornering "
+                    "contact under the sanitizers";
+  }
   // Fig 6.7: the cornering force rises non-linearly with the slip angle. The thesis's model peaks
   // near 6° and is within 95 % of its peak above 3.5°; tpn's constant-μ Coulomb tread saturates
   // more slowly (a brush-model curve towards μFz, 64 % of its 10° value at 3.5° on this mesh):
@@ -182,6 +190,10 @@ TEST(RollingValidation, CorneringForceAgainstSlipAngle) {
 }
 
 TEST(RollingValidation, TurningRadiusAndPatchShapeUnderCornering) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "6 s in Release; Rolling.SlipAngleGivesALateralForce* runs the same cornering "
+                    "contact under the sanitizers";
+  }
   // Fig 6.9: at α = 3.5° the lateral force falls and the longitudinal one rises with the turning
   // radius. tpn (left turn, α = +3.5° in pavement/motion.hpp's convention) shows the lateral
   // trend, but small: the turn slip over the patch scales with a/r′ ≈ 10⁻³ (Fy −1565.1 / −1561.2 /

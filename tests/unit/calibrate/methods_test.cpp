@@ -107,13 +107,9 @@ TEST_P(EveryMethod, HalvesTheWorstErrorOnTheSmallProblem) {
     GTEST_SKIP() << "built without Ceres (TPN_WITH_CERES=OFF: Debian's libceres links GPL-2+ "
                     "SuiteSparse modules)";
   }
-  if (tpn::testing::kThreadSanitizedBuild) {
+  if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "11 to 31 s in Release; GeneticSearch.OneAndTwoThreadsGiveTheSameSearch "
-                    "runs the parallel evaluation of the footprints under ThreadSanitizer";
-  }
-  if (tpn::testing::kSanitizedBuild && GetParam() == Method::kGaIpopt) {
-    GTEST_SKIP() << "31 s in Release; the ga and ipopt instances run both of its stages under the "
-                    "sanitizers";
+                    "runs the search's evaluation of footprints under the sanitizers";
   }
   const StiffnessCalibrationResult r = RunAndCheck(GetParam());
   const std::string expected_stage = GetParam() == Method::kCeres ? "ceres"
@@ -175,9 +171,9 @@ TEST(GeneticSearch, OneAndTwoThreadsGiveTheSameSearch) {
   const FootprintObjective objective(p.c, p.measured, p.parameters, OptionsFor(p.c));
   GeneticOptions o = SmallOptions(Method::kGa).genetic;
   o.max_generations = 1;
-  // Under ThreadSanitizer (`make test-tsan`, 20 to 50 times slower) a generation of 4: the same
-  // parallel passes over a third of the footprints.
-  if (tpn::testing::kThreadSanitizedBuild) o.population = 4;
+  // Under the sanitizers (`make test-sanitize`, 10 to 50 times slower) a generation of 4: the
+  // same parallel passes over a third of the footprints.
+  if (tpn::testing::kSanitizedBuild) o.population = 4;
   auto run = [&](int threads) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     return RunGenetic(objective, o);

@@ -24,7 +24,7 @@ AirRunResult RunQuick(bool adapt_while_recording) {
 }
 
 TEST(AirRun, GridAdaptsWhileSettlingUntilATenthOfARevolutionBeforeRecording) {
-  if (tpn::testing::kThreadSanitizedBuild) {
+  if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "8 s in Release; AirRun.ARegridThatCannotReachItsTarget* regrids the air under "
                     "ThreadSanitizer";
   }

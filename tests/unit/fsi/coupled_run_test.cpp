@@ -16,9 +16,9 @@ namespace tpn::fsi {
 namespace {
 
 TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
-  if (tpn::testing::kThreadSanitizedBuild) {
+  if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "12 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
-                    "coupled step graph under ThreadSanitizer";
+                    "coupled step graph under the sanitizers";
   }
   // The quick tire's 24 faceted stations strike the road at N ω/2π ≈ 224 Hz. That tone and its
   // harmonics are the numerical artefact DESIGN.md §5 (e) names. On this mesh they dominate
@@ -59,9 +59,9 @@ TEST(CoupledRun, AirHearsTheRollingStructureLoudestAtTheElementPassingTone) {
 }
 
 TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStructure) {
-  if (tpn::testing::kThreadSanitizedBuild) {
+  if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "11 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
-                    "coupled step graph under ThreadSanitizer";
+                    "coupled step graph under the sanitizers";
   }
   // run.structure_settle_revolutions: the structure rolls 0.25 revolution alone, then the air
   // starts, settles 0.1 and records 0.05 revolution. One-way the air does not act on the
@@ -101,9 +101,9 @@ TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStruct
 }
 
 TEST(CoupledRun, TwoWayConvergesEachStepAndStaysCloseToOneWay) {
-  if (tpn::testing::kThreadSanitizedBuild) {
+  if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "7 s in Release; CoupledRun.TwoWayStopsWhenAStepDoesNotConverge* runs the "
-                    "two-way step graph under ThreadSanitizer";
+                    "two-way step graph under the sanitizers";
   }
   // The air's traction on the shell (a few pascals against 190 kPa inflation) must barely move
   // the structure: the partitioned iteration (Eq 4.17–4.20 at 0.1 %) converges in every step in

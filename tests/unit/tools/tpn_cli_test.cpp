@@ -799,6 +799,10 @@ std::vector<std::pair<double, double>> ReadFrfCsv(const fs::path& file) {
 }
 
 TEST(TpnCli, FrfDirectCoversTheWholeBandAndAgreesWithTheModalSumWellBelowItsTopMode) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "6 s in Release; DirectPointFrf.* and TpnCli.FrfWrites* run the direct and "
+                    "modal FRF under the sanitizers";
+  }
   // The pid in the name: other build trees may run this test at the same time on the same /tmp.
   Scratch s("frf_direct_" + std::to_string(getpid()));
   const std::string quick = "frf '" + Source("data/cases/quick_70kmh.toml") + "' --points 40";
@@ -869,6 +873,10 @@ std::pair<int, int> PassedAndFailedRows(const fs::path& csv) {
 }
 
 TEST(TpnCli, VerifyAcousticsQuickPassesEveryCheckAndWritesCsvAndSummary) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "13 s in Release; the verification_acoustics suite runs the same checks under "
+                    "the sanitizers";
+  }
   // The whole quick preset (the sizes of tests/verification/fluid, ≈ 10 s on two cores): every
   // check within the tests' tolerances, one CSV row and one summary row per check.
   Scratch s("verify_acoustics");
@@ -1055,6 +1063,11 @@ nlohmann::json ReadJson(const fs::path& file) {
 }
 
 TEST(TpnCli, CalibrateStiffnessWritesTheTireHistoryComparisonAndReport) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP()
+        << "7 s in Release; GeneticSearch.OneAndTwoThreads* and TpnCli.CalibrateStiffnessRejects* "
+           "run the search and the command under the sanitizers";
+  }
   Scratch s("calibrate");
   const CommandResult r = Tpn(CalibrateArgs((s.dir() / "cal").string(), 1), s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
