@@ -42,12 +42,12 @@ bench: build
 	@for b in $(BUILD)/bench/bench_*; do [ -x "$$b" ] && "$$b" || exit 1; done
 
 # The sanitizer builds compile with -O1 and line tables (-g1), with assertions on: -O0 makes Eigen
-# too slow for the suite, and -g1 is enough for the reports' file:line. The tests that take 15 s
+# too slow for the suite, and -g1 is enough for the reports' file:line. The tests that take 5 s
 # or more in Release skip themselves under the sanitizers (tests/support/sanitizers.hpp).
 SANITIZER_CMAKE := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DTPN_BUILD_BENCH=OFF
 # UBSan's alignment and null checks guard every member access of Eigen's fixed-size matrices and
-# cost half of the ASan + UBSan run; x86-64 does not fault on misaligned doubles, and a null
+# slow that code down 1.7 times more; x86-64 does not fault on misaligned doubles, and a null
 # dereference still stops the test with ASan's SEGV report and stack, so these two are left out.
 ASAN_CXX_FLAGS := -fno-sanitize=alignment,null
 
