@@ -1,10 +1,10 @@
 #pragma once
 // Whether the test runs in a sanitizer build (`make test-asan`, `make test-tsan`).
 //
-// The sanitizers make the tests 2 to 35 times slower (AddressSanitizer + UBSan: 11 times over
-// the suite, measured; ThreadSanitizer up to 50 times on a coupled run). The 27 tests that take
-// 5 s or more in a Release build, 91 % of the suite's CPU time, would not fit CI's time under
-// them, so they skip themselves there, first thing, with
+// The sanitizers make the tests 2 to 35 times slower (AddressSanitizer + UBSan: 10 times over
+// the tests that run under it; ThreadSanitizer up to 50 times on a coupled run). The 27 tests
+// that take 5 s or more in a Release build, 91 % of the suite's CPU time, would not fit CI's
+// time under them, so they skip themselves there, first thing, with
 //   if (tpn::testing::kSanitizedBuild) GTEST_SKIP() << "<Release time>; <what covers its code>";
 // Each names the smaller tests that run the same code under the sanitizers. The one test of 5 s or
 // more that stays, GeneticSearch.OneAndTwoThreadsGiveTheSameSearch (14 s), the only one of the
