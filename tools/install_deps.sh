@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages tpn needs that are not installed yet; does nothing when all are.
 # Used by `make run`, `make test` and `make bench`; `make fuzz` calls it as `install_deps.sh fuzz`,
 # which adds clang and its libFuzzer runtime, and `make test-tsan` as `install_deps.sh tsan`, which
-# adds what tools/build_tsan_onetbb.sh needs to fetch and unpack oneTBB's source. Needs root (or sudo) only when something is missing.
+# adds what tools/build_tsan_onetbb.sh needs to fetch and unpack oneTBB's source. Needs root (or
+# sudo) only when something is missing.
 set -euo pipefail
 
 packages=(
