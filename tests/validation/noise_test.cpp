@@ -113,7 +113,8 @@ const Levels& InAir(double speed_kmh) {
 
 TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP() << "55 s in Release; CoupledRun.* and AirRun.* run the coupled and in-air runs "
+    GTEST_SKIP() << "55 s in Release; CoupledRun.TwoWayStops* and AirRun.ARegrid* run the coupled "
+                    "and in-air runs "
                     "under the sanitizers";
   }
   // Thesis Fig 4.26: with contact the leading and trailing edges are 27–30 dB louder than the

@@ -148,6 +148,10 @@ std::map<std::string, std::map<std::string, std::string>> ReadResults(const fs::
   return rows;
 }
 
+// Why the tests that read Study() skip themselves under the sanitizers (support/sanitizers.hpp).
+constexpr const char* kReadsTheSkippedStudy =
+    "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+
 // The study, run (or resumed) once per process for all the tests.
 const StudyResults& Study() {
   static const StudyResults results = [] {
@@ -195,8 +199,9 @@ const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
 
 TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP() << "its study of 8 coupled runs takes 450 s in Release; TpnStudyCli.* and "
-                    "CoupledRun.* run the study runner and the coupled run under the sanitizers";
+    GTEST_SKIP()
+        << "its study of 8 coupled runs takes 450 s in Release; TpnStudyCli.* and "
+           "CoupledRun.TwoWayStops* run the study runner and the coupled run under the sanitizers";
   }
   // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
   // case, so no level below carries their leakage.
@@ -237,8 +242,7 @@ TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
 
 TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP()
-        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+    GTEST_SKIP() << kReadsTheSkippedStudy;
   }
   // Thesis §6.5 (Figs 6.14–6.16) and Ejsmont & Sandberg: cornering is louder than straight
   // rolling. Checked: the left cornering level (the mean over its two radii) at least 0.1 dB (the
@@ -279,8 +283,7 @@ TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
 
 TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP()
-        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+    GTEST_SKIP() << kReadsTheSkippedStudy;
   }
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8:
   // 25–45), and they rise with speed (Table 7.4). Checked: rising from 50 to 70 to 90 km/h, and
@@ -329,8 +332,7 @@ TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
 
 TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP()
-        << "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+    GTEST_SKIP() << kReadsTheSkippedStudy;
   }
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
   // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.63 against 55.99 dB(A) (+0.64 dB), under the

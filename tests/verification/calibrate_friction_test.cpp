@@ -25,8 +25,9 @@ namespace {
 
 TEST(FrictionCalibration, FindsAFrictionThatReproducesALevelTheModelMadeAtAKnownFriction) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP() << "66 s in Release; FrictionSearch.* and CoupledRun.* run the search and the "
-                    "coupled run under the sanitizers";
+    GTEST_SKIP()
+        << "66 s in Release; FrictionSearch.* and CoupledRun.TwoWayStops* run the search and the "
+           "coupled run under the sanitizers";
   }
   const core::Case c =
       core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml");

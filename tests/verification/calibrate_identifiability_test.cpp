@@ -27,8 +27,8 @@ namespace fs = std::filesystem;
 
 TEST(CalibrationIdentifiability, FootprintsOfKnownConstantsGiveBackTheConstantsTheyDetermine) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP() << "85 s in Release; Calibration/EveryMethod.*/ga and the FootprintObjective "
-                    "tests run the same objective and search under the sanitizers";
+    GTEST_SKIP() << "85 s in Release; GeneticSearch.OneAndTwoThreads* runs the same footprint "
+                    "objective under the sanitizers";
   }
   core::Case c = core::LoadCase(fs::path(TPN_SOURCE_DIR) / "data/cases/standard_70kmh.toml");
   c.mesh.preset = core::MeshPreset::kQuick;

@@ -171,7 +171,7 @@ TEST(GeneticSearch, OneAndTwoThreadsGiveTheSameSearch) {
   const FootprintObjective objective(p.c, p.measured, p.parameters, OptionsFor(p.c));
   GeneticOptions o = SmallOptions(Method::kGa).genetic;
   o.max_generations = 1;
-  // Under the sanitizers (`make test-sanitize`, 10 to 50 times slower) a generation of 4: the
+  // Under the sanitizers (`make test-sanitize`, 10 to 60 times slower) a generation of 4: the
   // same parallel passes over a third of the footprints.
   if (tpn::testing::kSanitizedBuild) o.population = 4;
   auto run = [&](int threads) {

@@ -26,7 +26,7 @@ AirRunResult RunQuick(bool adapt_while_recording) {
 TEST(AirRun, GridAdaptsWhileSettlingUntilATenthOfARevolutionBeforeRecording) {
   if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP() << "8 s in Release; AirRun.ARegridThatCannotReachItsTarget* regrids the air under "
-                    "ThreadSanitizer";
+                    "the sanitizers";
   }
   // Regrids at 1/8 revolution and every 0.01 after it: 0.125, 0.135, 0.145 fall before
   // 0.25 − 0.1 = 0.15; by default none later (each transfer is heard as a click).

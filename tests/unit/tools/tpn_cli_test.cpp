@@ -384,7 +384,7 @@ std::vector<double> SpectrumLevels(const fs::path& file) {
 
 TEST(TpnCli, RunKilledAfterACheckpointAndAtRandomMomentsResumesToTheUninterruptedRun) {
   if (tpn::testing::kSanitizedBuild) {
-    GTEST_SKIP() << "19 s in Release; TpnCli.RunTwoWay* and the checkpoint tests of unit_fsi run "
+    GTEST_SKIP() << "19 s in Release; TpnCli.RunTwoWay* and TpnCli.ResumeRefuses* run "
                     "its code under the sanitizers";
   }
   // The quick case rolled 0.5 revolution by the structure alone, then 0.25 + 0.05 with the air
@@ -1117,8 +1117,8 @@ TEST(TpnCli, CalibrateStiffnessWritesTheTireHistoryComparisonAndReport) {
 TEST(TpnCli, CalibrateStiffnessKilledAfterAGenerationAndAtRandomMomentsResumesToTheSameAnswer) {
   if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP()
-        << "25 s in Release; TpnCli.CalibrateStiffnessWritesTheTireHistory* and "
-           "GeneticSearch.OneAndTwoThreads* run the search and its resume under the sanitizers";
+        << "25 s in Release; GeneticSearch.OneAndTwoThreads* and TpnCli.CalibrateStiffnessRejects* "
+           "run the search and the command under the sanitizers";
   }
   // Issue 7: resumable from the last completed generation. Killed (SIGKILL) as soon as the first
   // checkpoint (after the initial population) is written, then resumed and killed again at three
