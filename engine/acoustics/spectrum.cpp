@@ -108,8 +108,9 @@ std::size_t ResolvedSegmentLength(const WelchOptions& options, std::size_t sampl
   constexpr std::size_t kMaxLength = std::size_t{1} << 40;  // guards an absurd sample rate
   std::size_t length = detail::kMinSegmentLength;
   while (static_cast<double>(length) < sample_rate_Hz && length < kMaxLength) length *= 2;
-  // Halve until the segments cover at least 3/4 of the record: a 1 s record at 48 kHz would
-  // otherwise be analysed as one 32768-sample segment, leaving 32 % of its samples unused.
+  // Halve until segments at the nominal hop cover at least 3/4 of the record: a 1 s record at
+  // 48 kHz would otherwise be analysed as one 32768-sample segment. (Welch() then spreads the
+  // segments over the whole record; this rule only sets their length.)
   auto covered = [&](std::size_t l) {
     if (l > samples) return std::size_t{0};
     const auto shared = static_cast<std::size_t>(std::lround(options.overlap * double(l)));
@@ -120,8 +121,13 @@ std::size_t ResolvedSegmentLength(const WelchOptions& options, std::size_t sampl
   return length;
 }
 
-// Welch: K = floor((N − L)/hop) + 1 segments, hop = L − round(overlap·L); each segment windowed,
-// transformed and folded as Eq 4.6 with 1/(L·Σw²) in place of 1/L², then averaged over K.
+// Welch: K = ceil((N − L)/hop) + 1 segments, hop = L − round(overlap·L), their starts spread
+// evenly from 0 to N − L (segment k at ⌊k(N − L)/(K − 1)⌋), so that the last segment ends at the
+// record's end and every sample enters a segment: with the starts at multiples of hop the samples
+// after the last whole hop were left out, up to 24 % of a one-revolution record (the tail of a
+// coupled run, often its best-settled part). Neighbours then share at least `overlap` of a
+// segment. Each segment is windowed, transformed and folded as Eq 4.6 with 1/(L·Σw²) in place
+// of 1/L², then averaged over K.
 Spectrum Welch(std::span<const double> pressure_Pa, double sample_rate_Hz,
                const WelchOptions& options) {
   detail::ThrowIfFailed(detail::CheckWelchOptions(options));
@@ -139,7 +145,8 @@ Spectrum Welch(std::span<const double> pressure_Pa, double sample_rate_Hz,
   }
   const auto shared = static_cast<std::size_t>(std::lround(options.overlap * double(length)));
   const std::size_t hop = std::max<std::size_t>(1, length - std::min(shared, length));
-  const std::size_t segments = (n - length) / hop + 1;
+  const std::size_t spread = n - length;  // the last segment's start
+  const std::size_t segments = (spread + hop - 1) / hop + 1;
 
   const std::vector<double> w = MakeWindow(options.window, length);
   double sum_w2 = 0.0;
@@ -151,7 +158,8 @@ Spectrum Welch(std::span<const double> pressure_Pa, double sample_rate_Hz,
   std::vector<std::complex<double>> c(HalfBins(length));
   std::vector<double> acc(c.size(), 0.0);
   for (std::size_t s = 0; s < segments; ++s) {
-    const double* x = pressure_Pa.data() + s * hop;
+    const std::size_t start = segments == 1 ? 0 : s * spread / (segments - 1);
+    const double* x = pressure_Pa.data() + start;
     for (std::size_t i = 0; i < length; ++i) segment[i] = x[i] * w[i];
     fft.fwd(c.data(), segment.data(), static_cast<Eigen::Index>(length));
     for (std::size_t k = 0; k < c.size(); ++k) acc[k] += std::norm(c[k]);
@@ -163,7 +171,7 @@ Spectrum Welch(std::span<const double> pressure_Pa, double sample_rate_Hz,
   out.bin_power_Pa2 = std::move(acc);
   out.segment_length = length;
   out.segments = segments;
-  out.samples_used = (segments - 1) * hop + length;
+  out.samples_used = n;
   return out;
 }
 

@@ -35,14 +35,18 @@ Spectrum Periodogram(std::span<const double> pressure_Pa, double sample_rate_Hz)
 // leak such a tone into the bins beside its main lobe.
 enum class Window { kRectangular, kHann, kBlackmanHarris };
 
-// Welch's method: segments of `segment_length` samples, overlapping by `overlap`, each multiplied
-// by the window, transformed, turned into Eq 4.6 bin powers normalised by Σw² instead of N so
-// that a stationary signal's total power is its mean square; the segments' powers are averaged.
+// Welch's method: segments of `segment_length` samples, overlapping by at least `overlap` and
+// spread evenly from the record's first sample to its last (so every sample is used), each
+// multiplied by the window, transformed, turned into Eq 4.6 bin powers normalised by Σw² instead
+// of N so that a stationary signal's total power is its mean square; the segments' powers are
+// averaged.
 struct WelchOptions {
   // Samples per segment. 0 picks the smallest power of two giving df ≤ 1 Hz (so the 20 Hz band,
-  // 4.6 Hz wide, spans several bins), halved until the segments cover at least 3/4 of the record.
+  // 4.6 Hz wide, spans several bins), halved until segments at the nominal hop would cover at
+  // least 3/4 of the record.
   std::size_t segment_length = 0;
-  // Fraction of a segment shared with the next one; 0.5 is the usual choice for a Hann window.
+  // Least fraction of a segment shared with the next one (more where the segments are spread to
+  // fill the record); 0.5 is the usual choice for a Hann window.
   double overlap = 0.5;
   Window window = Window::kHann;
 

@@ -68,31 +68,53 @@ TEST(ToneSeparation, LongRecordGivesBackTheNoiseUnderTheTones) {
   }
 }
 
-TEST(ToneSeparation, ShortRecordLikeARunKeepsTheBroadbandWithinTwoDecibels) {
-  // What `tpn run` analyses: half a revolution at 70 km/h, 0.05 s, one Hann segment of 1024
-  // samples (df = 23.4 Hz at 24 kHz), so a tone's ±3 bins take 140 Hz of the 185 Hz wide 800 Hz
-  // band. The same noise is analysed with and without the tones; the broadband must agree with
-  // the noise alone within 2 dB in every band (one segment: a band of ~8 bins scatters by
-  // ±1.5 dB about its mean, and the flanks stand in for most of the band).
+TEST(ToneSeparation, ShortRecordLikeARunKeepsTheBroadbandWithoutBias) {
+  // What `tpn run` analyses: half a revolution at 70 km/h, 0.05 s, two Hann segments of 1024
+  // samples (df = 23.4 Hz at 24 kHz) that share 83 % of their samples, so a tone's ±3 bins take
+  // 140 Hz of the 185 Hz wide 800 Hz band. The same noise is analysed with and without the tones.
+  // A band of a single record tells little: a bin of one segment is χ² with 2 degrees of freedom
+  // (100 % in power), and where a tone's ±3 bins take most of a band its few flank bins stand in
+  // for it. Over seeds 1–16 the with-minus-alone difference of one record reached +7.1 dB in the
+  // 630 Hz band (562–708 Hz, of whose 6 bins the 743 Hz tone's take 2), and +6.7 / −6.0 dB with
+  // one segment of the first 1024 samples (the earlier form of this test asserted 2 dB per band,
+  // on seed 5 alone). So per band the test asserts the mean over the 16 records, within 1.5 dB
+  // (630 Hz: +0.97 dB, 1600 Hz +0.54, the others within 0.3), and per record the overall
+  // 500–2500 Hz level.
   const std::size_t n = static_cast<std::size_t>(0.05 * kFs);
-  const std::vector<double> noise = WhiteNoise(n, kSigma, 5u);
-  std::vector<double> p = noise;
   const Band b800 = ThirdOctaveBands(800, 800).front();
-  AddHarmonics(p, kFs, kF0, 100.0 * NoiseBandPowerPa2(b800));
   AnalysisOptions o;
   o.weighting = Weighting::kZ;
   o.fmin_Hz = 500.0;
   o.fmax_Hz = 2500.0;
-  const AnalysisResult alone = AnalysePressure(noise, kFs, o);
-  o.separated_tones_Hz = {kF0, 2 * kF0, 3 * kF0};
-  const AnalysisResult with = AnalysePressure(p, kFs, o);
-  ASSERT_EQ(alone.bands.size(), with.bands.size());
-  for (std::size_t j = 0; j < with.bands.size(); ++j)
-    EXPECT_NEAR(LevelFromPowerDb(with.bands[j].broadband_power_Pa2), alone.bands[j].z_dB, 2.0)
-        << with.bands[j].band.Label() << " Hz";
-  // The overall 500–2500 Hz level: within 1 dB of the noise's (the tones add 13 dB to it).
-  EXPECT_NEAR(with.band_limited_broadband_weighted_dB, alone.band_limited_weighted_dB, 1.0);
-  EXPECT_GT(with.band_limited_weighted_dB - alone.band_limited_weighted_dB, 10.0);
+  constexpr int kRecords = 16;
+  std::vector<double> mean_difference_dB;
+  for (int seed = 1; seed <= kRecords; ++seed) {
+    const std::vector<double> noise = WhiteNoise(n, kSigma, static_cast<unsigned>(seed));
+    std::vector<double> p = noise;
+    AddHarmonics(p, kFs, kF0, 100.0 * NoiseBandPowerPa2(b800));
+    o.separated_tones_Hz = {};
+    const AnalysisResult alone = AnalysePressure(noise, kFs, o);
+    o.separated_tones_Hz = {kF0, 2 * kF0, 3 * kF0};
+    const AnalysisResult with = AnalysePressure(p, kFs, o);
+    ASSERT_EQ(alone.bands.size(), with.bands.size());
+    EXPECT_EQ(with.segments, 2u);
+    mean_difference_dB.resize(with.bands.size(), 0.0);
+    for (std::size_t j = 0; j < with.bands.size(); ++j) {
+      const double d = LevelFromPowerDb(with.bands[j].broadband_power_Pa2) - alone.bands[j].z_dB;
+      mean_difference_dB[j] += d / kRecords;
+    }
+    // The overall 500–2500 Hz level: within 1 dB of the noise's (the tones add 13 dB to it).
+    EXPECT_NEAR(with.band_limited_broadband_weighted_dB, alone.band_limited_weighted_dB, 1.0)
+        << "seed " << seed;
+    EXPECT_GT(with.band_limited_weighted_dB - alone.band_limited_weighted_dB, 10.0);
+  }
+  const std::vector<Band> bands = ThirdOctaveBands(o.fmin_Hz, o.fmax_Hz);
+  ASSERT_EQ(bands.size(), mean_difference_dB.size());
+  for (std::size_t j = 0; j < bands.size(); ++j) {
+    fmt::print("{} Hz: mean difference over {} records {:+.2f} dB\n", bands[j].Label(), kRecords,
+               mean_difference_dB[j]);
+    EXPECT_LT(std::abs(mean_difference_dB[j]), 1.5) << bands[j].Label() << " Hz";
+  }
 }
 
 TEST(ToneSeparation, AToneFortyDecibelsOverTheNoiseLeavesTheNoise) {

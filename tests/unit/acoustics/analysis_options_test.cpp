@@ -53,8 +53,8 @@ TEST(AnalysePressure, DropsBandsAboveNyquistAndFillsBookkeeping) {
   EXPECT_EQ(r.bands.front().band.Label(), "20");
   EXPECT_EQ(r.bands.back().band.Label(), "8000");
   EXPECT_EQ(r.segment_length, 32768u);  // automatic rule at 20 kHz
-  EXPECT_EQ(r.segments, 1u);            // floor((40000 − 32768)/16384) + 1
-  EXPECT_EQ(r.samples_used, 32768u);
+  EXPECT_EQ(r.segments, 2u);            // ceil((40000 − 32768)/16384) + 1: at 0 and 7232
+  EXPECT_EQ(r.samples_used, 40000u);
   EXPECT_NEAR(r.rms_Pa, std::sqrt(0.5), 1e-3);  // sine of unit amplitude; 1e-3 for the ends
   EXPECT_EQ(r.weighting, Weighting::kA);
 }

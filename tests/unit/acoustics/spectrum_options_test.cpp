@@ -87,15 +87,30 @@ TEST(Welch, InvalidOptionsAndSampleRateThrow) {
   EXPECT_THROW((void)Periodogram(std::vector<double>{}, 50000.0), core::InputError);
 }
 
-TEST(Welch, SegmentCountAndSamplesUsedFollowTheHop) {
+TEST(Welch, SegmentsSpreadOverTheWholeRecord) {
   WelchOptions o;
-  o.segment_length = 1000;  // hop = 1000 − round(0.5·1000) = 500
+  o.segment_length = 1000;  // nominal hop = 1000 − round(0.5·1000) = 500
   const std::vector<double> p(4321, 0.0);
   const Spectrum s = Welch(p, 10000.0, o);
-  EXPECT_EQ(s.segments, 7u);         // floor((4321 − 1000)/500) + 1
-  EXPECT_EQ(s.samples_used, 4000u);  // (7 − 1)·500 + 1000; 321 trailing samples left out
+  EXPECT_EQ(s.segments, 8u);         // ceil((4321 − 1000)/500) + 1
+  EXPECT_EQ(s.samples_used, 4321u);  // starts ⌊k·3321/7⌋: the last segment ends at the end
   EXPECT_EQ(s.bin_power_Pa2.size(), 501u);
   EXPECT_DOUBLE_EQ(s.df_Hz, 10.0);
+}
+
+TEST(Welch, TheRecordsTailIsHeard) {
+  // A tone only in the last 300 samples of 4321, after the last whole hop (4000): with the
+  // segments at multiples of the hop no segment saw it. Spread, only the last of the 8 segments,
+  // [3321, 4321), holds it, under its Hann window's samples 700–999. By Parseval the bins then
+  // sum to Σ (w_i p_i)² / (Σw² · K) = 15.440 / (375 · 8) = 5.147e-3 (the sum over i = 700…999,
+  // computed separately); 1 % for rounding.
+  WelchOptions o;
+  o.segment_length = 1000;
+  std::vector<double> p(4321, 0.0);
+  for (std::size_t n = 4021; n < p.size(); ++n) p[n] = std::sin(0.5 * static_cast<double>(n));
+  const Spectrum s = Welch(p, 10000.0, o);
+  const double total = std::accumulate(s.bin_power_Pa2.begin(), s.bin_power_Pa2.end(), 0.0);
+  EXPECT_NEAR(total, 5.147e-3, 0.01 * 5.147e-3);
 }
 
 // Bands covering [0, f_s/2] without gap: [0, lower edge of 10 Hz], then 10 Hz … 20 kHz (whose upper
