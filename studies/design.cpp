@@ -1,11 +1,19 @@
 #include "studies/design.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 
 namespace tpn::studies {
 namespace {
+
+// Level l of f: its key and the keys that go with it (Factor::with), in that order.
+void AppendLevel(const Factor& f, std::size_t l, Settings& s) {
+  s.emplace_back(f.key, f.levels[l]);
+  for (const auto& [key, values] : f.with) s.emplace_back(key, values[l]);
+}
 
 std::vector<Settings> FullFactorial(const std::vector<Factor>& factors) {
   std::vector<Settings> cases{{}};
@@ -13,23 +21,31 @@ std::vector<Settings> FullFactorial(const std::vector<Factor>& factors) {
     std::vector<Settings> next;
     next.reserve(cases.size() * f.levels.size());
     for (const Settings& s : cases)
-      for (const CaseValue& v : f.levels) {
+      for (std::size_t l = 0; l < f.levels.size(); ++l) {
         next.push_back(s);
-        next.back().emplace_back(f.key, v);
+        AppendLevel(f, l, next.back());
       }
     cases = std::move(next);
   }
   return cases;
 }
 
+// Each factor's first level is its base; `Settings` holds the factors' levels in order, so
+// factor k's entries start where the entries of the factors before it end.
 std::vector<Settings> OneAtATime(const std::vector<Factor>& factors) {
   Settings base;
-  for (const Factor& f : factors) base.emplace_back(f.key, f.levels.front());
+  std::vector<std::size_t> first;
+  for (const Factor& f : factors) {
+    first.push_back(base.size());
+    AppendLevel(f, 0, base);
+  }
   std::vector<Settings> cases{base};
   for (std::size_t k = 0; k < factors.size(); ++k)
     for (std::size_t l = 1; l < factors[k].levels.size(); ++l) {
+      Settings level;
+      AppendLevel(factors[k], l, level);
       cases.push_back(base);
-      cases.back()[k].second = factors[k].levels[l];
+      std::copy(level.begin(), level.end(), cases.back().begin() + std::ptrdiff_t(first[k]));
     }
   return cases;
 }
@@ -52,20 +68,20 @@ std::vector<Settings> LatinHypercube(const Design& d) {
                 strata[static_cast<std::size_t>(rng() % static_cast<std::uint64_t>(i + 1))]);
     for (int i = 0; i < n; ++i) {
       const double u = (strata[static_cast<std::size_t>(i)] + Uniform(rng)) / n;
-      CaseValue v;
+      Settings& s = cases[static_cast<std::size_t>(i)];
       if (f.lower) {
+        CaseValue v;
         v.number = f.logarithmic ? *f.lower * std::pow(*f.upper / *f.lower, u)
                                  : *f.lower + u * (*f.upper - *f.lower);
         if (f.integer) {
           v.kind = CaseValue::Kind::kInteger;
           v.number = std::round(v.number);
         }
+        s.emplace_back(f.key, v);
       } else {
         const auto levels = f.levels.size();
-        v = f.levels[std::min(levels - 1,
-                              static_cast<std::size_t>(u * static_cast<double>(levels)))];
+        AppendLevel(f, std::min(levels - 1, static_cast<std::size_t>(u * double(levels))), s);
       }
-      cases[static_cast<std::size_t>(i)].emplace_back(f.key, v);
     }
   }
   return cases;

@@ -10,7 +10,8 @@
 
 namespace tpn::studies {
 
-// One case of a design: the factors' keys and values, in the design's factor order.
+// One case of a design: the factors' keys and values, in the design's factor order, each factor
+// followed by the keys that go with its level (Factor::with).
 using Settings = std::vector<std::pair<std::string, CaseValue>>;
 
 // The cases of one design:

@@ -106,7 +106,7 @@ class StudyReader {
 
   [[nodiscard]] Factor ReadFactor(const toml::table& t, const std::string& section,
                                   DesignType type) const {
-    CheckKeys(t, section, {"key", "values", "range", "log_range", "steps"});
+    CheckKeys(t, section, {"key", "values", "range", "log_range", "steps", "with"});
     Factor f;
     const toml::node* key_node = t.get("key");
     if (!key_node)
@@ -126,8 +126,11 @@ class StudyReader {
         Fail(values, where + ".values", ValueText(*values), "not a non-empty list", "[v1, v2, …]");
       for (const auto& v : *list) f.levels.push_back(Value(v, where + ".values"));
       if (t.get("steps")) Fail(t.get("steps"), where + ".steps", "", "only with a range", "");
+      if (const toml::node* with = t.get("with")) ReadWith(*with, where + ".with", f);
       return f;
     }
+    if (const toml::node* with = t.get("with"))
+      Fail(with, where + ".with", "", "only with values", "with = { … } beside values = [..]");
     const toml::node* r = range ? range : log_range;
     const std::string rkey = where + (range ? ".range" : ".log_range");
     const auto* pair = r->as_array();
@@ -156,6 +159,28 @@ class StudyReader {
       f.levels.push_back(v);
     }
     return f;
+  }
+
+  // `with = { "section.key" = [v1, v2, …], … }`: for each key one value per level of f.
+  void ReadWith(const toml::node& node, const std::string& where, Factor& f) const {
+    const auto* table = node.as_table();
+    if (!table || table->empty())
+      Fail(&node, where, ValueText(node), "not a table of keys",
+           "with = { \"section.key\" = [one value per level], … }");
+    for (const auto& [k, list_node] : *table) {
+      const std::string key(k.str());
+      const std::string at = where + "." + key;
+      CheckCaseKey(&list_node, at, key);
+      if (key == f.key) Fail(&list_node, at, "", "the factor's own key", "another case key");
+      const auto* list = list_node.as_array();
+      if (!list || list->size() != f.levels.size())
+        Fail(&list_node, at, ValueText(list_node),
+             fmt::format("not a list of {} values", f.levels.size()),
+             fmt::format("one value per level of {} ({} values)", f.key, f.levels.size()));
+      std::vector<CaseValue> values;
+      for (const auto& v : *list) values.push_back(Value(v, at));
+      f.with.emplace_back(key, std::move(values));
+    }
   }
 
   [[nodiscard]] Design ReadDesign(const toml::table& t, const std::string& section) const {
@@ -189,6 +214,10 @@ class StudyReader {
       if (!keys.insert(d.factors.back().key).second)
         Fail(ft->get("key"), fs + ".key", d.factors.back().key, "a factor twice in one design",
              "each key once per design");
+      for (const auto& [key, values] : d.factors.back().with)
+        if (!keys.insert(key).second)
+          Fail(ft->get("with"), fs + ".with." + key, "", "a key twice in one design",
+               "each key once per design, as a factor or in one factor's with");
       if (d.type == DesignType::kLatinHypercube && !d.factors.back().lower &&
           d.factors.back().levels.empty())
         Fail(ft, fs, "", "no levels", "values or a range");
@@ -407,9 +436,12 @@ StudySpec LoadStudy(const std::filesystem::path& file) {
     if (!t) reader.Fail(&(*designs)[k], section, "", "not a table", "[[designs]]");
     s.designs.push_back(reader.ReadDesign(*t, section));
     for (const Factor& f : s.designs.back().factors)
-      for (const auto& [key, value] : s.set)
-        if (key == f.key)
+      for (const auto& [key, value] : s.set) {
+        bool with = false;
+        for (const auto& w : f.with) with = with || w.first == key;
+        if (key == f.key || with)
           reader.Fail(t, section, key, "a factor also in [set]", "a key in one of them");
+      }
   }
   if (const toml::node* list = root.get("analyses")) {
     const auto* a = list->as_array();

@@ -20,6 +20,10 @@
 //   [[designs.factors]]
 //   key = "operating.speed_kmh"            # any `section.key` of a case file
 //   values = [30, 50, 70, 90]              # or range = [lo, hi] / log_range = [lo, hi], steps = n
+//   [[designs.factors]]                    # keys that go with a factor's levels, one value each:
+//   key = "operating.turning"              # level l sets every key of `with` to its l-th value
+//   values = ["straight", "left", "right"]
+//   with = { "operating.slip_angle_deg" = [0.0, -3.5, 3.5] }
 //
 //   [[analyses]]                           # analysis.hpp: pivot, speed_fit, load_doubling, width,
 //   type = "speed_fit"                     # friction_bands, cornering, radius
@@ -59,6 +63,10 @@ struct Factor {
   std::optional<double> lower, upper;
   bool logarithmic = false;
   bool integer = false;  // a range of integers: samples are rounded
+  // Keys set together with the factor, one value per level (as many as `levels`): level l
+  // sets each of them to its l-th value, so that a turning comes with its slip angle. Only for
+  // a factor given as values; the keys appear in the cases and results.csv like factors.
+  std::vector<std::pair<std::string, std::vector<CaseValue>>> with;
 };
 
 struct Design {

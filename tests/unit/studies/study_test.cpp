@@ -112,6 +112,90 @@ TEST(StudyDesign, LatinHypercubeUsesEveryStratumOnceAndRepeatsWithItsSeed) {
   EXPECT_NE(ExpandDesign(d)[0][0].second.number, a[0][0].second.number);
 }
 
+// A turning with its slip angle (data/studies/cornering.toml): `with` keys take the value at the
+// factor's level index, in every design type.
+const char* kTurningWithSlip =
+    "[[designs.factors]]\nkey = \"operating.turning\"\n"
+    "values = [\"straight\", \"left\", \"right\"]\n"
+    "with = { \"operating.slip_angle_deg\" = [0.0, -3.5, 3.5] }\n";
+
+TEST(StudyDesign, KeysThatGoWithAFactorFollowItsLevel) {
+  const fs::path dir = Scratch("with");
+  const StudySpec s =
+      LoadStudy(WriteStudy(dir,
+                           "[[designs]]\n[[designs.factors]]\nkey = \"operating.speed_kmh\"\n"
+                           "values = [50.0, 70.0]\n" +
+                               std::string(kTurningWithSlip)));
+  const auto cases = ExpandDesigns(s.designs);
+  ASSERT_EQ(cases.size(), 6u);  // 2 speeds × 3 turnings, not × 3 slip angles
+  auto text = [](const Settings& c) {
+    std::string t;
+    for (const auto& [key, value] : c) t += key + "=" + value.Label() + " ";
+    return t;
+  };
+  EXPECT_EQ(text(cases[1]),
+            "operating.speed_kmh=50 operating.turning=left "
+            "operating.slip_angle_deg=-3.5 ");
+  EXPECT_EQ(text(cases[5]),
+            "operating.speed_kmh=70 operating.turning=right "
+            "operating.slip_angle_deg=3.5 ");
+  // One at a time: the base is each factor's first level with its keys.
+  Design d = s.designs[0];
+  d.type = DesignType::kOneAtATime;
+  const auto oat = ExpandDesign(d);
+  ASSERT_EQ(oat.size(), 4u);  // base + 1 speed + 2 turnings
+  EXPECT_EQ(text(oat[0]),
+            "operating.speed_kmh=50 operating.turning=straight "
+            "operating.slip_angle_deg=0 ");
+  EXPECT_EQ(text(oat[3]),
+            "operating.speed_kmh=50 operating.turning=right "
+            "operating.slip_angle_deg=3.5 ");
+  // Latin hypercube over the list: each case's slip angle is its turning's.
+  d.type = DesignType::kLatinHypercube;
+  d.samples = 9;
+  for (const Settings& c : ExpandDesign(d)) {
+    ASSERT_EQ(c.size(), 3u);
+    const std::string turning = c[1].second.Label(), slip = c[2].second.Label();
+    EXPECT_EQ(slip, turning == "left" ? "-3.5" : turning == "right" ? "3.5" : "0") << text(c);
+  }
+  // The cases' files carry both keys.
+  const StudyPlan plan = MakePlan(s, "test");
+  const fs::path copy = Scratch("with_copy") / "case.toml";
+  std::ofstream(copy) << plan.cases[1].case_toml;
+  EXPECT_NEAR(core::LoadCase(copy).operating.slip_angle_rad, -3.5 * M_PI / 180.0, 1e-15);
+}
+
+TEST(StudyFile, KeysThatGoWithAFactorAreChecked) {
+  const fs::path dir = Scratch("with_bad");
+  auto error = [&](const std::string& factor) {
+    return ErrorOf(WriteStudy(dir, "[[designs]]\n[[designs.factors]]\n" + factor));
+  };
+  const std::string too_few = error(
+      "key = \"operating.turning\"\nvalues = [\"left\", \"right\"]\n"
+      "with = { \"operating.slip_angle_deg\" = [-3.5] }\n");
+  EXPECT_NE(too_few.find("operating.slip_angle_deg"), std::string::npos) << too_few;
+  EXPECT_NE(too_few.find("2 values"), std::string::npos) << too_few;
+  const std::string with_range = error(
+      "key = \"operating.load_N\"\nrange = [1000, 3000]\nsteps = 2\n"
+      "with = { \"operating.speed_kmh\" = [30.0, 70.0] }\n");
+  EXPECT_NE(with_range.find("only with values"), std::string::npos) << with_range;
+  const std::string own_key = error(
+      "key = \"operating.load_N\"\nvalues = [1000.0]\nwith = { \"operating.load_N\" = [2.0] }\n");
+  EXPECT_NE(own_key.find("own key"), std::string::npos) << own_key;
+  const std::string twice = error(
+      "key = \"operating.load_N\"\nvalues = [1000.0]\n"
+      "with = { \"operating.speed_kmh\" = [30.0] }\n[[designs.factors]]\n"
+      "key = \"operating.speed_kmh\"\nvalues = [50.0]\n");
+  EXPECT_NE(twice.find("twice"), std::string::npos) << twice;
+  const std::string not_a_key =
+      error("key = \"operating.load_N\"\nvalues = [1000.0]\nwith = { \"slip\" = [1.0] }\n");
+  EXPECT_NE(not_a_key.find("not a case key"), std::string::npos) << not_a_key;
+  const std::string in_set = ErrorOf(WriteStudy(
+      dir, "[set]\n\"operating.slip_angle_deg\" = 1.0\n[[designs]]\n[[designs.factors]]\n" +
+               std::string(kTurningWithSlip).substr(std::string("[[designs.factors]]\n").size())));
+  EXPECT_NE(in_set.find("also in [set]"), std::string::npos) << in_set;
+}
+
 TEST(StudyFile, RangesGiveEvenlySpacedLevels) {
   const fs::path dir = Scratch("range");
   const StudySpec s = LoadStudy(WriteStudy(
