@@ -19,11 +19,13 @@
 //   leakage).
 // - 0.5 revolution settled with the air before the recording. With 0.25 the air's own start was
 //   still in the record: the straight case's halves read 60.87 and 55.93 dB(A), and the whole
-//   record 60.87; with 0.5 they read 55.99 and 55.83. Every figure of the last stop (width
-//   +0.35 dB per 10 mm, load +2.54 dB per doubling, a sharper curve +0.17 dB) was that start's.
+//   record 60.87; with 0.5 they read 55.99 and 55.83. Every figure of stop 23 (width +0.35 dB
+//   per 10 mm, load +2.54 dB per doubling, a sharper curve +0.17 dB) was that start's.
 // Settled, a level from one recorded revolution still scatters: the eight cases' two halves
 // (which share 69 % of their samples) differ by 0.2 to 1.9 dB. A difference under ≈ 2 dB is a
-// direction, not a resolved effect. In the quick band (up to 1000 Hz) the level without the tones
+// direction, not a resolved effect. Since stop 27 the whole record's level is the mean of both
+// halves (Welch's two segments spread over the record); before, it was the first half's alone
+// (one segment, the record's first 76 %), and the figures in brackets below are those. In the quick band (up to 1000 Hz) the level without the tones
 // comes mostly from the 630–1000 Hz bands around the one element-passing tone (≈ 740 Hz, 40 dB
 // over them): what is left beside a tone the mesh makes, not the tire's broadband.
 //
@@ -212,12 +214,16 @@ TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   }
 }
 
-TEST(StudyTrends, DISABLED_TheLevelDoesNotFallWithWidth) {
+TEST(StudyTrends, TheLevelDoesNotFallWithWidth) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << kReadsTheSkippedStudy;
+  }
   // Thesis §7.5: +1.0 dB per 10 mm from 180 to 200 mm, +0.2 from 200 to 210; measured +0.3 dB per
-  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. Disabled: tpn gives −0.25 dB per
-  // 10 mm (55.99 → 55.23 dB(A) from 180 to 210 mm; the 210 mm case's halves 55.23 / 57.08), under
-  // the scatter of a one-revolution level. The +0.35 of the last stop was the air's start (0.25
-  // revolution settled); with 24 divisions it was +0.50 here and −1.71 on width.toml.
+  // 10 mm (TUG). Checked: not falling, ≥ −0.1 dB per 10 mm. tpn: +0.11 dB per 10 mm (55.91 →
+  // 56.26 dB(A) from 180 to 210 mm), a tenth of the thesis's and under the scatter: the 210 mm
+  // case's halves read 55.23 and 57.08. So the test holds the direction the issue asks, not a
+  // resolved effect. [First half alone: −0.25, disabled; with 0.25 revolution settled +0.35, the
+  // air's start; with 24 divisions +0.50 here and −1.71 on width.toml.]
   const double per_10mm = Figure("width", "dB_per_10mm");
   fmt::print("width: {:+.2f} dB per 10 mm from 180 to 210 mm | thesis +1.0 / +0.2, measured +0.3\n",
              per_10mm);
@@ -227,8 +233,8 @@ TEST(StudyTrends, DISABLED_TheLevelDoesNotFallWithWidth) {
 TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
   // Thesis Table 7.5: +1.7 dB(A) from 1000 to 2000 N at 70 km/h; Table 7.6, measured: +0.7 … 2.5
   // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). Disabled:
-  // tpn gives −1.37 dB (57.36 → 55.99 dB(A)); the +2.54 of the last stop was the air's start (0.25
-  // revolution settled). speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives
+  // tpn gives −0.87 dB (56.79 → 55.91 dB(A); the 1500 N case's halves 57.36 / 56.12) [first half
+  // alone −1.37]; the +2.54 of stop 23 was the air's start (0.25 revolution settled). speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives
   // −2.1 / −1.1 / +1.6 / −2.9 dB per doubling at 30 / 50 / 70 / 90 km/h (README). With 24
   // divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
@@ -247,11 +253,11 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   // Thesis §6.5 (Figs 6.14–6.16) and Ejsmont & Sandberg: cornering is louder than straight
   // rolling. Checked: the left cornering level (the mean over its two radii) at least 0.1 dB (the
   // resolution levels are reported at) above straight, and the road pushing the tire towards the
-  // turning centre (+y), by less than μF_z (Coulomb). tpn: +1.90 dB (56.72 and 59.06 at 65 and
-  // 120 m against 55.99 dB(A) straight), F_y = 1245 and 1252 N (0.59 μF_z); data/studies/
-  // cornering.toml gives +2.12 / +0.88 dB (left / right) at 50 km/h and +1.63 / +1.57 at 70. The
-  // difference is about the largest spread of a case's halves (1.9 dB): a direction, barely
-  // resolved. Without the slip angle (the pavement's curved path alone, F_y 8–16 N) it was
+  // turning centre (+y), by less than μF_z (Coulomb). tpn: +1.27 dB (55.98 and 58.39 at 65 and
+  // 120 m against 55.91 dB(A) straight) [first half alone +1.90], F_y = 1245 and 1252 N
+  // (0.59 μF_z); data/studies/cornering.toml gave +2.12 / +0.88 dB (left / right) at 50 km/h and
+  // +1.63 / +1.57 at 70 (first halves). The difference is under the largest spread of a case's
+  // halves (1.9 dB): a direction, not resolved. Without the slip angle (the pavement's curved path alone, F_y 8–16 N) it was
   // −0.55 dB, with the air's start in the record.
   int left_cases = 0;
   for (const auto& [id, row] : Study().cases) {
@@ -271,9 +277,9 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
 
 TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
   // Thesis §6.6.2, Fig 6.19: the level rises as the turning radius falls (65 → 120 m). Checked:
-  // 65 m louder than 120 m. Disabled: tpn gives −2.35 dB (56.72 against 59.06 dB(A)), and
-  // data/studies/cornering.toml the same way over 65 / 80 / 100 / 120 m (56.72 / 57.24 / 57.49 /
-  // 59.06, R² 0.887). The model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³:
+  // 65 m louder than 120 m. Disabled: tpn gives −2.41 dB (55.98 against 58.39 dB(A)) [first half
+  // alone −2.35], and data/studies/cornering.toml the same way over 65 / 80 / 100 / 120 m (first
+  // halves 56.72 / 57.24 / 57.49 / 59.06, R² 0.887). The model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³:
   // F_y 1245 against 1252 N, 0.5 %), which cannot make the thesis's effect; the difference is
   // about the spread of a case's halves. The +0.17 dB of the last stop was the air's start.
   const double sharper = Figure("radius", "sharpest_minus_widest_dB");
@@ -287,8 +293,9 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   }
   // Thesis Table 2.1: measured CPX levels follow L = A + B log10 V with B = 27…46 (issue 8:
   // 25–45), and they rise with speed (Table 7.4). Checked: rising from 50 to 70 to 90 km/h, and
-  // B by least squares over the three within 27…46. tpn: 55.00 / 55.99 / 62.88 dB(A), B = 29.6
-  // (speed_load.toml's 3000 N row, the same cases, gives B = 31.9 over 30–90 km/h). With 0.25
+  // B by least squares over the three within 27…46. tpn: 54.82 / 55.91 / 62.74 dB(A), B = 29.7
+  // [first half alone 55.00 / 55.99 / 62.88, B = 29.6; speed_load.toml's 3000 N row, the same
+  // cases, gave B = 31.9 over 30–90 km/h]. With 0.25
   // revolution settled it was 58.85 / 60.87 / 66.72, B = 29.9; with 24 divisions and 0.5
   // revolution recorded 77.1 / 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
   const std::array<double, 3> x = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
@@ -316,8 +323,9 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
 
 TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
   // Thesis §5.4: 91 dB(A) with μ = 0.7 against 87 dB(A) without friction at 70 km/h (+4 dB), from
-  // the band above 1200 Hz. Checked: louder with friction at CPX rear. Disabled: tpn gives 55.99
-  // against 61.54 dB(A) (−5.55 dB), each case's halves within 0.2 dB. The difference is in the
+  // the band above 1200 Hz. Checked: louder with friction at CPX rear. Disabled: tpn gives 55.91
+  // against 61.46 dB(A) (−5.55 dB, the same with the first half alone), each case's halves within
+  // 0.2 dB. The difference is in the
   // 630 and 800 Hz bands beside the element-passing tone (49.1 / 44.2 dB(A) with friction,
   // 58.1 / 57.5 without): what is left beside the mesh's tone grows without friction (why is not
   // shown). The band where the thesis finds friction needs the standard preset. (With 0.25
@@ -335,9 +343,9 @@ TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
     GTEST_SKIP() << kReadsTheSkippedStudy;
   }
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
-  // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.63 against 55.99 dB(A) (+0.64 dB), under the
-  // scatter of a one-revolution level: consistent with the thesis, not a resolved effect. (With
-  // 0.25 revolution settled: 61.32 against 60.87.)
+  // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.40 against 55.91 dB(A) (+0.49 dB) [first half
+  // alone +0.64], under the scatter of a one-revolution level: consistent with the thesis, not a
+  // resolved effect. (With 0.25 revolution settled: 61.32 against 60.87.)
   const double front = Level("turning", "straight", kFront);
   const double rear = Level("turning", "straight", kRear);
   fmt::print("front vs rear, μ = 0.7, 70 km/h: {:.2f} vs {:.2f} dB(A) | thesis: front louder\n",

@@ -275,13 +275,15 @@ CaseRunner AnalyticRunner(std::atomic<int>& calls) {
 }
 
 TEST(StudyPlan, TheBuiltInStudiesPlanTheThesisCases) {
-  // data/studies: Ch 7 Tables 7.1–7.3, Ch 5 §5.4, Ch 6 §6.5–6.6.2 (case counts from those tables).
+  // data/studies: Ch 7 Tables 7.1–7.3, Ch 5 §5.4, Ch 6 §6.5–6.6.2 (case counts from those tables),
+  // and the Ch 7 factors on a textured road.
   const std::pair<const char*, std::size_t> studies[] = {
       {"speed_load", 8},  // 4 speeds × 2 loads (Table 7.1)
       {"load", 8},        // 2 speeds × 4 loads (Table 7.2)
       {"width", 4},       // 4 widths (Table 7.3)
       {"friction", 5},    // μ 0.65 … 1.05 by 0.1 (§5.4)
       {"cornering", 9},   // 2 speeds × 3 states + 3 more radii at 70 km/h (§6.5, §6.6.2)
+      {"texture", 4},     // the quick case, half its load, 30 mm wider, no friction
   };
   for (const auto& [name, cases] : studies) {
     const StudySpec s =
