@@ -118,10 +118,11 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
                     "under the sanitizers";
   }
   // Thesis Fig 4.26: with contact the leading and trailing edges are 27–30 dB louder than the
-  // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear. tpn: 56.0
-  // against 26.0 dB(A), +30.0 dB (with 0.25 revolution settled: 60.9 against 35.6, +25.3, the
-  // air's start in both; with 24 divisions and half a revolution: 83.1 against 35.9, +47.2, the
-  // tones' leakage and the tire's hopping).
+  // tire rolling in air at 70 km/h. Checked: louder by at least 10 dB at CPX rear. tpn: 55.9
+  // against 33.9 dB(A), +22.0 dB, from whole records (the first halves alone: 56.0 against 26.0,
+  // +30.0; the in-air record is not stationary, below). With 0.25 revolution settled: 60.9
+  // against 35.6, +25.3, the air's start in both; with 24 divisions and half a revolution: 83.1
+  // against 35.9, +47.2, the tones' leakage and the tire's hopping.
   const double road = OnRoad(70, 0.7).rear_dBA;
   const double air = InAir(70).rear_dBA;
   fmt::print(
@@ -132,11 +133,14 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
 
 TEST(NoiseValidation, DISABLED_InAirTheLevelRisesWithSpeed) {
   // Thesis Fig 4.18: rolling in air, ≈ +10 dB per +20 km/h. Checked: rising from 50 to 70 to
-  // 90 km/h at CPX rear. Disabled: tpn gives 28.0 / 26.0 / 47.4 dB(A) (−2.0 and +21.5 dB; front
-  // 38.4 / 41.8 / 54.4). The 31.1 / 35.6 / 40.8 of the last stop, which rose, came with 0.25
-  // revolution settled: the air's start. At 90 km/h the level grows with settling (the tire's
-  // wake reaching the rear microphone as hydrodynamic pressure is the likely cause, not shown);
-  // from 50 to 70 km/h it falls, unexplained.
+  // 90 km/h at CPX rear. Disabled: tpn gives 31.8 / 33.9 / 47.7 dB(A) (+2.1 and +13.8 dB; front
+  // 39.2 / 44.8 / 54.4), rising, but from records that are not stationary: the halves of the
+  // half-revolution record read 21.8 / 35.8 at 50 km/h, 26.0 / 36.5 at 70 and 47.4 / 47.9 at 90
+  // (`tpn run` of the same case). The level grows by 10–14 dB within the record at 50 and
+  // 70 km/h, so the rise is the growth's, not the speed's (the tire's wake reaching the rear
+  // microphone as hydrodynamic pressure is the likely cause, not shown). With the first halves
+  // alone it was 28.0 / 26.0 / 47.4, falling from 50 to 70; with 0.25 revolution settled 31.1 /
+  // 35.6 / 40.8, the air's start.
   const double l50 = InAir(50).rear_dBA;
   const double l70 = InAir(70).rear_dBA;
   const double l90 = InAir(90).rear_dBA;

@@ -75,11 +75,12 @@ std::vector<double> WithoutFittedHarmonics(const Record& r, double f0_Hz) {
 
 TEST(RunRecordTones, TheLevelWithoutTheTonesDoesNotDependOnTheRecordLength) {
   // The whole 3 revolutions, the first 1.5 and the first 1.0 (segments of 8192, 4096 and 4096
-  // samples, 37, 18 and 18 tone periods): 67.16, 66.34 and 67.53 dB(A). Tolerance: 1.5 dB
+  // samples, 37, 18 and 18 tone periods): 66.99, 67.01 and 67.93 dB(A) (before Welch's segments
+  // were spread over the whole record, 67.16, 66.34 and 67.53). Tolerance: 1.5 dB
   // between the longest and any shorter one (a one- or two-segment estimate of this broadband
   // scatters by ≈ ±0.5 dB, and the three see different stretches of a rolling tire). With the
   // levels' Hann window and ±3 bins in place of Blackman–Harris and ±5, the same three give
-  // 77.37, 80.13 and 80.26 dB(A) (printed; checked to spread by more than 2 dB): the tones'
+  // 77.33, 80.12 and 80.26 dB(A) (printed; checked to spread by more than 2 dB): the tones'
   // leakage, growing as the segments shorten, was counted as broadband.
   const Record r = RunRecord();
   ASSERT_EQ(r.sample_rate_Hz, 50000.0);
@@ -107,7 +108,8 @@ TEST(RunRecordTones, TheLevelWithoutTheTonesAgreesWithAFitOfTheHarmonics) {
   // The harmonics (all 111 below the Nyquist frequency) fitted by least squares at the measured
   // element-passing frequency and subtracted; the rest analysed with no tone taken out. A fit
   // at a fixed frequency and amplitude leaves the tones' modulation in the record, so it is an
-  // upper estimate of the broadband; tolerance 1.5 dB. 67.16 against 67.18 dB(A).
+  // upper estimate of the broadband; tolerance 1.5 dB. 66.99 against 67.48 dB(A) (67.16 against
+  // 67.18 before Welch's segments were spread over the whole record).
   const Record r = RunRecord();
   const AnalysisOptions o = RunAnalysis();
   const double separated = Part(r, 1.0, o).overall_broadband_weighted_dB;

@@ -119,11 +119,12 @@ TEST(ToneSeparation, ShortRecordLikeARunKeepsTheBroadbandWithoutBias) {
 
 TEST(ToneSeparation, AToneFortyDecibelsOverTheNoiseLeavesTheNoise) {
   // The quick mesh's case: the element-passing tone at 70 km/h (223.4 Hz) and three harmonics,
-  // each 40 dB over the noise of the 250 Hz band, one revolution recorded (0.108 s, one 2048-sample
-  // segment at 24 kHz, 11.7 Hz bins, 19 bins between the tones). Without the tones, the overall
-  // unweighted 100–1000 Hz level must be the noise's within 1 dB (a band of ≥ 2 bins scatters by
-  // ±1.5 dB about its mean; the overall sums 77 bins): −0.54 dB. With Hann's sidelobes and its ±3
-  // bins, as before: +1.32 dB for these steady tones (printed). A rolling tire's tones, modulated
+  // each 40 dB over the noise of the 250 Hz band, one revolution recorded (0.108 s, two 2048-sample
+  // segments at 24 kHz spread over its 2592 samples, 11.7 Hz bins, 19 bins between the tones).
+  // Without the tones, the overall unweighted 100–1000 Hz level must be the noise's within 1 dB (a
+  // band of ≥ 2 bins scatters by ±1.5 dB about its mean; the overall sums 77 bins): −0.59 dB
+  // (−0.54 from the first segment alone). With Hann's sidelobes and its ±3 bins, as before:
+  // +1.13 dB for these steady tones (printed). A rolling tire's tones, modulated
   // by the rolling, leak further: that is tested on a run's record in acoustics_run_record_test.
   const std::size_t n = static_cast<std::size_t>(0.108 * kFs);
   const std::vector<double> noise = WhiteNoise(n, kSigma, 9u);

@@ -129,14 +129,17 @@ int RunStudyCommand(const StudyArgs& args) {
     fmt::print("\n{}\n", a.title);
     for (const std::string& line : a.lines) fmt::print("  {}\n", line);
   }
-  const double overhead_s =
+  // The job slots' time outside the cases: the runner's own, and slots left idle once fewer
+  // cases remain than jobs (bench_study overhead measures the runner's alone).
+  const double outside_s =
       ran > 0 ? std::max(0.0, run.wall_s * args.jobs * group.size() - cases_s) / ran : 0.0;
   fmt::print(
       "\n{} cases: {} ok, {} failed, {} not run; {} run now in {:.1f} s ({:.1f} s in the cases, "
-      "runner {:.2f} s per case)\nwrote {}/results.csv, failures.csv, study_summary.json{}\n"
+      "{:.2f} s per case outside them: the runner and idle job slots)\nwrote {}/results.csv, "
+      "failures.csv, study_summary.json{}\n"
       "report: {}\n",
       results.size(), written.ok, written.failed, written.not_run, static_cast<int>(ran), wall_s,
-      cases_s, overhead_s, out.string(),
+      cases_s, outside_s, out.string(),
       written.analyses.empty() ? "" : " and the analyses' tables",
       (std::filesystem::absolute(out) / "study_report.html").lexically_normal().string());
   for (const studies::CaseResult& r : results)
