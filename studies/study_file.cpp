@@ -169,7 +169,7 @@ class StudyReader {
            "with = { \"section.key\" = [one value per level], … }");
     for (const auto& [k, list_node] : *table) {
       const std::string key(k.str());
-      const std::string at = where + "." + key;
+      const std::string at = fmt::format("{}.{}", where, key);
       CheckCaseKey(&list_node, at, key);
       if (key == f.key) Fail(&list_node, at, "", "the factor's own key", "another case key");
       const auto* list = list_node.as_array();
@@ -216,7 +216,7 @@ class StudyReader {
              "each key once per design");
       for (const auto& [key, values] : d.factors.back().with)
         if (!keys.insert(key).second)
-          Fail(ft->get("with"), fs + ".with." + key, "", "a key twice in one design",
+          Fail(ft->get("with"), fmt::format("{}.with.{}", fs, key), "", "a key twice in one design",
                "each key once per design, as a factor or in one factor's with");
       if (d.type == DesignType::kLatinHypercube && !d.factors.back().lower &&
           d.factors.back().levels.empty())
