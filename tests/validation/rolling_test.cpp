@@ -19,6 +19,7 @@
 #include "core/case.hpp"
 #include "pavement/surface.hpp"
 #include "structure/tire_structure.hpp"
+#include "support/quick_tire.hpp"
 #include "support/sanitizers.hpp"
 
 namespace tpn::contact {
@@ -26,11 +27,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const structure::TireStructure& QuickTire() {
-  static const structure::TireStructure tire = structure::BuildTireStructure(
-      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml"));
-  return tire;
-}
+using tpn::testing::QuickTire;
 
 RollingResult RollQuick(RollingSetup setup, double friction = 0.7, double mass_scaling = 1.0) {
   RollingOptions o;

@@ -17,15 +17,12 @@
 #include "pavement/surface.hpp"
 #include "structure/damping.hpp"
 #include "structure/tire_structure.hpp"
+#include "support/quick_tire.hpp"
 
 namespace tpn::contact {
 namespace {
 
-const structure::TireStructure& QuickTire() {
-  static const structure::TireStructure tire = structure::BuildTireStructure(
-      core::LoadCase(std::filesystem::path(TPN_SOURCE_DIR) / "data/cases/quick_70kmh.toml"));
-  return tire;
-}
+using tpn::testing::QuickTire;
 
 // contact::RollingVerificationOptions (verification.hpp), shared with `tpn verify contact`:
 // frictionless runs are undamped too.
