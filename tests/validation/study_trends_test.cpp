@@ -25,9 +25,10 @@
 // (which share 69 % of their samples) differ by 0.2 to 1.9 dB. A difference under ≈ 2 dB is a
 // direction, not a resolved effect. Since stop 27 the whole record's level is the mean of both
 // halves (Welch's two segments spread over the record); before, it was the first half's alone
-// (one segment, the record's first 76 %), and the figures in brackets below are those. In the quick band (up to 1000 Hz) the level without the tones
-// comes mostly from the 630–1000 Hz bands around the one element-passing tone (≈ 740 Hz, 40 dB
-// over them): what is left beside a tone the mesh makes, not the tire's broadband.
+// (one segment, the record's first 76 %), and the figures in brackets below are those. In the quick
+// band (up to 1000 Hz) the level without the tones comes mostly from the 630–1000 Hz bands around
+// the one element-passing tone (≈ 740 Hz, 40 dB over them): what is left beside a tone the mesh
+// makes, not the tire's broadband.
 //
 // The study runs once per build: its folder is kept under the build tree with the tpn executable's
 // size and time, and every test after the first resumes it (all cases done) in a second. The
@@ -234,9 +235,10 @@ TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
   // Thesis Table 7.5: +1.7 dB(A) from 1000 to 2000 N at 70 km/h; Table 7.6, measured: +0.7 … 2.5
   // dB(A) per doubling. Checked: +0.5 … +3 dB(A) from 1500 to 3000 N (issue 8's band). Disabled:
   // tpn gives −0.87 dB (56.79 → 55.91 dB(A); the 1500 N case's halves 57.36 / 56.12) [first half
-  // alone −1.37]; the +2.54 of stop 23 was the air's start (0.25 revolution settled). speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives
-  // −2.1 / −1.1 / +1.6 / −2.9 dB per doubling at 30 / 50 / 70 / 90 km/h (README). With 24
-  // divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml.
+  // alone −1.37]; the +2.54 of stop 23 was the air's start (0.25 revolution settled).
+  // speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives −2.4 / −1.2 / +1.7 / −2.9 dB
+  // per doubling at 30 / 50 / 70 / 90 km/h (README; first halves −2.1 / −1.1 / +1.6 / −2.9). With
+  // 24 divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
   fmt::print(
       "load: {:+.2f} dB(A) per doubling (1500 → 3000 N, 70 km/h) | thesis +1.7 … 2.0, "
@@ -255,10 +257,11 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   // resolution levels are reported at) above straight, and the road pushing the tire towards the
   // turning centre (+y), by less than μF_z (Coulomb). tpn: +1.27 dB (55.98 and 58.39 at 65 and
   // 120 m against 55.91 dB(A) straight) [first half alone +1.90], F_y = 1245 and 1252 N
-  // (0.59 μF_z); data/studies/cornering.toml gave +2.12 / +0.88 dB (left / right) at 50 km/h and
-  // +1.63 / +1.57 at 70 (first halves). The difference is under the largest spread of a case's
-  // halves (1.9 dB): a direction, not resolved. Without the slip angle (the pavement's curved path alone, F_y 8–16 N) it was
-  // −0.55 dB, with the air's start in the record.
+  // (0.59 μF_z); data/studies/cornering.toml gives +2.11 / +0.94 dB (left / right) at 50 km/h and
+  // +0.77 / +0.94 at 70 (first halves: +2.12 / +0.88 and +1.63 / +1.57). The difference is under
+  // the largest spread of a case's halves (1.9 dB): a direction, not resolved. Without the slip
+  // angle (the pavement's curved path alone, F_y 8–16 N) it was −0.55 dB, with the air's start in
+  // the record.
   int left_cases = 0;
   for (const auto& [id, row] : Study().cases) {
     if (row.at("turning") != "left") continue;
@@ -278,10 +281,11 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
 TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
   // Thesis §6.6.2, Fig 6.19: the level rises as the turning radius falls (65 → 120 m). Checked:
   // 65 m louder than 120 m. Disabled: tpn gives −2.41 dB (55.98 against 58.39 dB(A)) [first half
-  // alone −2.35], and data/studies/cornering.toml the same way over 65 / 80 / 100 / 120 m (first
-  // halves 56.72 / 57.24 / 57.49 / 59.06, R² 0.887). The model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³:
-  // F_y 1245 against 1252 N, 0.5 %), which cannot make the thesis's effect; the difference is
-  // about the spread of a case's halves. The +0.17 dB of the last stop was the air's start.
+  // alone −2.35], and data/studies/cornering.toml the same way over 65 / 80 / 100 / 120 m (55.98 /
+  // 56.19 / 56.17 / 58.39, R² 0.701; first halves 56.72 / 57.24 / 57.49 / 59.06, R² 0.887). The
+  // model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³: F_y 1245 against 1252 N,
+  // 0.5 %), which cannot make the thesis's effect; the difference is about the spread of a case's
+  // halves. The +0.17 dB of the last stop was the air's start.
   const double sharper = Figure("radius", "sharpest_minus_widest_dB");
   fmt::print("radius: 65 m minus 120 m {:+.2f} dB(A) | thesis: sharper louder\n", sharper);
   EXPECT_GT(sharper, 0.0);

@@ -139,8 +139,7 @@ int RunStudyCommand(const StudyArgs& args) {
       "failures.csv, study_summary.json{}\n"
       "report: {}\n",
       results.size(), written.ok, written.failed, written.not_run, static_cast<int>(ran), wall_s,
-      cases_s, outside_s, out.string(),
-      written.analyses.empty() ? "" : " and the analyses' tables",
+      cases_s, outside_s, out.string(), written.analyses.empty() ? "" : " and the analyses' tables",
       (std::filesystem::absolute(out) / "study_report.html").lexically_normal().string());
   for (const studies::CaseResult& r : results)
     if (!r.ok && r.message != "not run") fmt::print("  {} failed: {}\n", r.id, r.message);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -162,7 +163,8 @@ TEST(StudyDesign, KeysThatGoWithAFactorFollowItsLevel) {
   const StudyPlan plan = MakePlan(s, "test");
   const fs::path copy = Scratch("with_copy") / "case.toml";
   std::ofstream(copy) << plan.cases[1].case_toml;
-  EXPECT_NEAR(core::LoadCase(copy).operating.slip_angle_rad, -3.5 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(core::LoadCase(copy).operating.slip_angle_rad, -3.5 * std::numbers::pi / 180.0,
+              1e-15);
 }
 
 TEST(StudyFile, KeysThatGoWithAFactorAreChecked) {
@@ -190,9 +192,9 @@ TEST(StudyFile, KeysThatGoWithAFactorAreChecked) {
   const std::string not_a_key =
       error("key = \"operating.load_N\"\nvalues = [1000.0]\nwith = { \"slip\" = [1.0] }\n");
   EXPECT_NE(not_a_key.find("not a case key"), std::string::npos) << not_a_key;
-  const std::string in_set = ErrorOf(WriteStudy(
-      dir, "[set]\n\"operating.slip_angle_deg\" = 1.0\n[[designs]]\n[[designs.factors]]\n" +
-               std::string(kTurningWithSlip).substr(std::string("[[designs.factors]]\n").size())));
+  const std::string in_set =
+      ErrorOf(WriteStudy(dir, "[set]\n\"operating.slip_angle_deg\" = 1.0\n[[designs]]\n" +
+                                  std::string(kTurningWithSlip)));
   EXPECT_NE(in_set.find("also in [set]"), std::string::npos) << in_set;
 }
 
