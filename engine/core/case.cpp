@@ -136,6 +136,9 @@ std::vector<KeyBinding<MeshSpec>> MeshKeys() {
                          "Override of the preset's circumferential divisions."),
       OptionalIntegerKey("meridional_nodes", &M::meridional_nodes, 11, 401,
                          "Override of the preset's meridional nodes."),
+      RealKey("meridional_refinement", &M::meridional_refinement, "", 1.0, 1.0, 8.0,
+              "The preset's meridional segments times this (to an even count), then widened with "
+              "the tire (2 on quick: 41 nodes at 180 mm, 45 at 210); not with meridional_nodes."),
       OptionalIntegerKey("fluid_cells", &M::fluid_cells, 1000, 1e9,
                          "Override of the preset's air cell target."),
       ChoiceKey("air_indicator", &M::air_indicator,
@@ -309,6 +312,14 @@ std::optional<Violation> PavementRule(const PavementSpec& p) {
                    "groove_spacing_mm > groove_width_mm"};
 }
 
+std::optional<Violation> MeshRule(const MeshSpec& m) {
+  if (m.meridional_refinement == 1.0 || !m.meridional_nodes) return std::nullopt;
+  return Violation{"mesh.meridional_refinement", fmt::format("{:g}", m.meridional_refinement),
+                   fmt::format("mesh.meridional_nodes = {} is set, and it is used exactly as given",
+                               *m.meridional_nodes),
+                   "one of mesh.meridional_nodes and mesh.meridional_refinement"};
+}
+
 std::optional<Violation> MicrophoneNamesRule(const std::vector<MicrophoneSpec>& microphones) {
   for (std::size_t i = 0; i < microphones.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -337,8 +348,8 @@ bool SectionIsValid(const T& section, std::vector<KeyBinding<T>> keys, const std
 void CheckCrossKeys(Case& c) {
   for (auto& m : c.microphones)
     if (m.name.empty()) m.name = std::string(MicrophonePositionName(m.position));
-  for (const auto& rule :
-       {RunRule(c.run), PavementRule(c.pavement), MicrophoneNamesRule(c.microphones)})
+  for (const auto& rule : {RunRule(c.run), PavementRule(c.pavement), MeshRule(c.mesh),
+                           MicrophoneNamesRule(c.microphones)})
     if (rule) Fail(c, rule->key, rule->value, rule->problem, rule->accepted);
   const auto folder = c.source_file.parent_path();
   if (c.pavement.surface == Surface::kTextured && !c.pavement.texture_file.empty())
@@ -364,7 +375,7 @@ bool AirProperties::IsValid(std::string* why) const {
   return SectionIsValid(*this, AirKeys(), "air", std::nullopt, why);
 }
 bool MeshSpec::IsValid(std::string* why) const {
-  return SectionIsValid(*this, MeshKeys(), "mesh", std::nullopt, why);
+  return SectionIsValid(*this, MeshKeys(), "mesh", MeshRule(*this), why);
 }
 bool RunControl::IsValid(std::string* why) const {
   return SectionIsValid(*this, RunKeys(), "run", RunRule(*this), why);

@@ -94,6 +94,13 @@ struct MeshSpec {
   MeshPreset preset = MeshPreset::kStandard;     // DESIGN.md §7
   std::optional<int> circumferential_divisions;  // override of the preset
   std::optional<int> meridional_nodes;
+  // The preset's meridional segments times this (rounded to an even count, so that a node stays
+  // on the crown line), before the width adaptation of tire/mesh.hpp: 2 on quick gives 41 nodes
+  // at the tire file's 180 mm and 45 at 210 mm, the same lateral pitch on both. Why: quick's 21
+  // nodes put 4–5 across the patch, and its interpolated edge then moves with where the nodes
+  // fall (a 180 mm tire's patch 104 mm wide, a 210 mm tire's 93 mm; 84–88 mm for both with 41
+  // or 61 nodes). Not with meridional_nodes, which is used exactly as given.
+  double meridional_refinement = 1.0;
   std::optional<std::int64_t> fluid_cells;  // target cell count of the air mesh
   // Adaptation of the air grid (Eq 4.21–4.25): the field of the criterion, the smallest cell
   // (0 = a quarter of the λ/10 size), and how often the grid is adapted during a run (in tire

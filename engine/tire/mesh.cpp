@@ -13,6 +13,13 @@ namespace {
 constexpr int kQuickDivisions = 24;
 constexpr int kQuickNodes = 21;
 
+// The node count for `nodes` nodes' segments times `refinement`, rounded to an even number of
+// segments (an odd count: a node on the crown line; core::MeshSpec::meridional_refinement).
+int RefinedNodeCount(int nodes, double refinement) {
+  const long half_segments = std::lround(0.5 * refinement * (nodes - 1));
+  return 2 * static_cast<int>(half_segments) + 1;
+}
+
 }  // namespace
 
 MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& geometry,
@@ -29,6 +36,7 @@ MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& g
       base = {2 * geometry.circumferential_divisions, 2 * (geometry.meridional_nodes - 1) + 1};
       break;
   }
+  base.meridional_nodes = RefinedNodeCount(base.meridional_nodes, mesh.meridional_refinement);
   MeshSize size = base;
   size.meridional_nodes =
       WidenedNodeCount(base.meridional_nodes, geometry.section_width_m, width_m);

@@ -59,8 +59,9 @@ struct MeshSize {
 //   standard the tire file's (80 × 51, the thesis mesh)
 //   fine     2 × the standard's divisions and segments: 160 × 101
 // The preset's node count is adapted to `width_m` by WidenedNodeCount (Ch 7: 51/53/55/57 for
-// 180–210 mm). A case override (`[mesh] circumferential_divisions`, `meridional_nodes`) is used
-// exactly as given, with no width adaptation: it names the mesh the user wants.
+// 180–210 mm), after mesh.meridional_refinement has multiplied its segments (quick × 2: 41 at
+// 180 mm, 45 at 210 mm). A case override (`[mesh] circumferential_divisions`, `meridional_nodes`)
+// is used exactly as given, with no width adaptation: it names the mesh the user wants.
 MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& geometry,
                      double width_m);
 

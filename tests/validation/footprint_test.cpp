@@ -16,6 +16,7 @@
 // these footprints; until then the tolerances below are the model's, stated per assertion.
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -126,6 +127,39 @@ TEST(FootprintValidation, Section53AreaAndPeakStressesAt4980N200kPa) {
   // than the 0.03 mm stick range at μ = 0.2).
   EXPECT_NEAR(longitudinal_kPa, c.operating.friction * peak_kPa, 0.02 * peak_kPa);
   EXPECT_GT(f.resultants.nodes_slipping, 0.9 * f.resultants.nodes_in_contact);
+}
+
+TEST(FootprintValidation, WideningAtTheSameTreadRadiusKeepsThePatch) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << "20 s in Release; SolveFootprints.* run the same solver under the sanitizers";
+  }
+  // Ch 7 (Fig 7.1) widens the tire "without changing [its] tread radius", on 51 and 57 meridional
+  // nodes at 180 and 210 mm (§7.2; tire/profile.hpp). At 3000 N the patch (≈ 85 mm) lies inside
+  // the 180 mm tire's 120 mm tread band, on the same crown radius at both widths: the patch is
+  // set by that crown, the load and the pressure, and the width can act on the noise only
+  // through the structure outside it and the air. Checked: width within 2 %, area and length
+  // within 5 % (tolerances: the bead spacing and sidewall follow the width and stiffen the tire a
+  // little). tpn: 85.0 → 85.1 mm, 9801 → 9691 mm², 149.7 → 144.8 mm. The quick preset's 21 / 23
+  // nodes put 4–5 across the patch, and there its interpolated edge moves with where the nodes
+  // fall: 104 mm wide at 180 mm, 93 at 210 (80 divisions; core::MeshSpec::meridional_refinement).
+  core::Case c = GradedStandardCase("width_200mm_70kmh.toml");  // 190 kPa, 3000 N
+  std::vector<contact::Footprint> patches;
+  for (const double width_m : {0.180, 0.210}) {
+    c.tire.width_m = width_m;
+    const structure::TireStructure tire = structure::BuildTireStructure(c);
+    const contact::FootprintRun run = contact::SolveFootprints(
+        tire, pavement::Surface::Smooth(), {c.operating.load_N}, contact::FootprintOptions{});
+    ASSERT_EQ(run.footprints.size(), 1u);
+    patches.push_back(run.footprints.front());
+    const contact::PatchOutline& p = patches.back().patch;
+    fmt::print("width {:.0f} mm: patch {:.1f} × {:.1f} mm, {:.0f} mm²\n", width_m * 1e3,
+               p.length_m * 1e3, p.width_m * 1e3, p.area_m2 * 1e6);
+  }
+  const contact::PatchOutline& narrow = patches[0].patch;
+  const contact::PatchOutline& wide = patches[1].patch;
+  EXPECT_NEAR(RelativeError(wide.width_m, narrow.width_m), 0.0, 0.02);
+  EXPECT_NEAR(RelativeError(wide.area_m2, narrow.area_m2), 0.0, 0.05);
+  EXPECT_NEAR(RelativeError(wide.length_m, narrow.length_m), 0.0, 0.05);
 }
 
 }  // namespace

@@ -172,6 +172,13 @@ TEST(SectionIsValid, RulesBetweenKeys) {
   p.groove_spacing_m = 0.008;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_NE(why.find("groove_spacing_mm > groove_width_mm"), std::string::npos) << why;
+  MeshSpec m;
+  m.meridional_nodes = 31;
+  m.meridional_refinement = 2;
+  EXPECT_FALSE(m.IsValid(&why));
+  EXPECT_NE(why.find("one of mesh.meridional_nodes and mesh.meridional_refinement"),
+            std::string::npos)
+      << why;
   Case c;
   c.microphones = {{"a", MicrophonePosition::kCpxRear}, {"a", MicrophonePosition::kCpxFront}};
   EXPECT_FALSE(c.IsValid(&why));

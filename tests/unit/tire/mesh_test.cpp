@@ -77,6 +77,37 @@ TEST(ShellMesh, PresetsGiveTheDesignedCounts) {
   EXPECT_EQ(size.meridional_nodes, 31);
 }
 
+TEST(ShellMesh, ARefinedMeridianKeepsItsLateralPitchWhenTheTireWidens) {
+  // core::MeshSpec::meridional_refinement: the preset's segments times the factor (to an even
+  // count), then the Ch 7 width rule on the refined count (tire/profile.hpp).
+  struct Row {
+    core::MeshPreset preset;
+    double refinement, width_m;
+    int nodes;
+  };
+  for (const Row& row : {Row{core::MeshPreset::kQuick, 2.0, 0.180, 41},      // 2 × 20 segments
+                         Row{core::MeshPreset::kQuick, 2.0, 0.210, 45},      // + 2 per 12.5 mm
+                         Row{core::MeshPreset::kQuick, 1.5, 0.180, 31},      // 30 segments
+                         Row{core::MeshPreset::kQuick, 1.0, 0.210, 23},      // the preset's own
+                         Row{core::MeshPreset::kStandard, 2.0, 0.180, 101},  // the fine count
+                         Row{core::MeshPreset::kStandard, 2.0, 0.210, 113}}) {
+    core::MeshSpec spec = Preset(row.preset);
+    spec.meridional_refinement = row.refinement;
+    const MeshSize size = MeshSizeFor(spec, Piarc(), row.width_m);
+    EXPECT_EQ(size.meridional_nodes, row.nodes) << row.refinement << " at " << row.width_m;
+  }
+  // The same lateral pitch on the crown at both widths: the nodes' spacing where the patch lies.
+  auto crown_pitch_m = [](double width_m) {
+    core::MeshSpec spec = Preset(core::MeshPreset::kQuick);
+    spec.meridional_refinement = 2.0;
+    const Profile p =
+        BuildProfile(Piarc(), width_m, MeshSizeFor(spec, Piarc(), width_m).meridional_nodes);
+    const std::size_t c = p.nodes.size() / 2;
+    return p.nodes[c + 1].s_m - p.nodes[c].s_m;
+  };
+  EXPECT_NEAR(crown_pitch_m(0.210), crown_pitch_m(0.180), 0.05 * crown_pitch_m(0.180));
+}
+
 TEST(ShellMesh, NumberingAndFramePutStationZeroAtTheBottom) {
   const Built b = Build(core::MeshPreset::kStandard);
   const ShellMesh& m = b.mesh;
