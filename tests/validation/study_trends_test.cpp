@@ -30,6 +30,17 @@
 // the one element-passing tone (≈ 740 Hz, 40 dB over them): what is left beside a tone the mesh
 // makes, not the tire's broadband.
 //
+// Nor are these levels converged in the tire's meridional mesh (README, "Nor is the level
+// converged"): with the quick preset's 21 meridional nodes refined to 41 and 61
+// (mesh.meridional_refinement 2 and 3; the 210 mm tire at 45 and 69) the quick case falls from
+// 55.91 to 50.02 and 48.16 dB(A), the 1500 N case from 56.79 to 46.74 and 42.43, and the load's
+// effect goes −0.87 → +3.28 → +5.73 dB per doubling, the width's +0.11 → −0.94 → −1.13 dB per
+// 10 mm. With 41 nodes at every case (683.9 s alone, 1.67 × the 410 s of these 21, past CI's
+// 15 minutes) this study gave B = 53.9, cornering +0.72 dB, a sharper curve +0.73, front − rear
+// −1.15 and μ 0.7 − μ 0 −0.78. So every direction checked here, passed or failed, is the quick
+// mesh's: the tests hold the study runner and its analyses to what the quick preset computes,
+// and print the figures beside the thesis's; they do not show the model reproducing the thesis.
+//
 // The study runs once per build: its folder is kept under the build tree with the tpn executable's
 // size and time, and every test after the first resumes it (all cases done) in a second. The
 // tests share it under a ctest RESOURCE_LOCK. What the quick preset cannot check: the load effect
@@ -224,7 +235,8 @@ TEST(StudyTrends, TheLevelDoesNotFallWithWidth) {
   // 56.26 dB(A) from 180 to 210 mm), a tenth of the thesis's and under the scatter: the 210 mm
   // case's halves read 55.23 and 57.08. So the test holds the direction the issue asks, not a
   // resolved effect. [First half alone: −0.25, disabled; with 0.25 revolution settled +0.35, the
-  // air's start; with 24 divisions +0.50 here and −1.71 on width.toml.]
+  // air's start; with 24 divisions +0.50 here and −1.71 on width.toml; with 41 / 45 and 61 / 69
+  // meridional nodes −0.94 and −1.13, the header.]
   const double per_10mm = Figure("width", "dB_per_10mm");
   fmt::print("width: {:+.2f} dB per 10 mm from 180 to 210 mm | thesis +1.0 / +0.2, measured +0.3\n",
              per_10mm);
@@ -238,7 +250,8 @@ TEST(StudyTrends, DISABLED_DoublingTheLoadAddsHalfToThreeDecibels) {
   // alone −1.37]; the +2.54 of stop 23 was the air's start (0.25 revolution settled).
   // speed_load.toml (0.5 + 0.5 + 1.0 revolutions, 1000 → 3000 N) gives −2.4 / −1.2 / +1.7 / −2.9 dB
   // per doubling at 30 / 50 / 70 / 90 km/h (README; first halves −2.1 / −1.1 / +1.6 / −2.9). With
-  // 24 divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml.
+  // 24 divisions it was −1.75 here and between −16.7 and +2.8 on speed_load.toml. With 41 and 61
+  // meridional nodes +3.28 and +5.73 (the header): not converged either.
   const double per_doubling = Figure("load_doubling", "dB_per_doubling");
   fmt::print(
       "load: {:+.2f} dB(A) per doubling (1500 → 3000 N, 70 km/h) | thesis +1.7 … 2.0, "
@@ -261,7 +274,7 @@ TEST(StudyTrends, CorneringIsLouderThanStraightRolling) {
   // +0.77 / +0.94 at 70 (first halves: +2.12 / +0.88 and +1.63 / +1.57). The difference is under
   // the largest spread of a case's halves (1.9 dB): a direction, not resolved. Without the slip
   // angle (the pavement's curved path alone, F_y 8–16 N) it was −0.55 dB, with the air's start in
-  // the record.
+  // the record. With 41 meridional nodes +0.72 dB (the header).
   int left_cases = 0;
   for (const auto& [id, row] : Study().cases) {
     if (row.at("turning") != "left") continue;
@@ -285,7 +298,8 @@ TEST(StudyTrends, DISABLED_ASharperCurveIsLouder) {
   // 56.19 / 56.17 / 58.39, R² 0.701; first halves 56.72 / 57.24 / 57.49 / 59.06, R² 0.887). The
   // model's radius acts through the turn slip over the patch (a/r′ ≈ 10⁻³: F_y 1245 against 1252 N,
   // 0.5 %), which cannot make the thesis's effect; the difference is about the spread of a case's
-  // halves. The +0.17 dB of the last stop was the air's start.
+  // halves. The +0.17 dB of the last stop was the air's start. With 41 meridional nodes +0.73 dB
+  // (the header).
   const double sharper = Figure("radius", "sharpest_minus_widest_dB");
   fmt::print("radius: 65 m minus 120 m {:+.2f} dB(A) | thesis: sharper louder\n", sharper);
   EXPECT_GT(sharper, 0.0);
@@ -301,7 +315,8 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   // [first half alone 55.00 / 55.99 / 62.88, B = 29.6; speed_load.toml's 3000 N row, the same
   // cases, gave B = 31.9 over 30–90 km/h]. With 0.25
   // revolution settled it was 58.85 / 60.87 / 66.72, B = 29.9; with 24 divisions and 0.5
-  // revolution recorded 77.1 / 83.1 / 88.3, B = 43.9, mostly the tones' leakage.
+  // revolution recorded 77.1 / 83.1 / 88.3, B = 43.9, mostly the tones' leakage. With 41
+  // meridional nodes 45.28 / 50.02 / 59.36, B = 53.9, out of the range (the header).
   const std::array<double, 3> x = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
   const std::array<double, 3> y = {Level("speed_kmh", "50", kRear),
                                    Level("turning", "straight", kRear),
@@ -334,7 +349,7 @@ TEST(StudyTrends, DISABLED_FrictionMakesTheRollingTireLouder) {
   // 58.1 / 57.5 without): what is left beside the mesh's tone grows without friction (why is not
   // shown). The band where the thesis finds friction needs the standard preset. (With 0.25
   // revolution settled it was −0.01 dB; with 24 divisions and 0.5 revolution recorded +3.3 dB, the
-  // tones' leakage.)
+  // tones' leakage; with 41 meridional nodes −0.78 dB, the header.)
   const double with = Level("turning", "straight", kRear);
   const double without = Level("friction", "0", kRear);
   fmt::print("friction: μ = 0.7 vs 0 at 70 km/h: {:.2f} vs {:.2f} dB(A) ({:+.2f}) | thesis +4\n",
@@ -349,7 +364,8 @@ TEST(StudyTrends, WithFrictionTheTireIsLouderAheadThanBehind) {
   // Thesis Table 5.2: with friction, louder ahead of the tire than behind it. Checked: CPX front
   // above CPX rear at 70 km/h, μ = 0.7. tpn: 56.40 against 55.91 dB(A) (+0.49 dB) [first half
   // alone +0.64], under the scatter of a one-revolution level: consistent with the thesis, not a
-  // resolved effect. (With 0.25 revolution settled: 61.32 against 60.87.)
+  // resolved effect. (With 0.25 revolution settled: 61.32 against 60.87; with 41 meridional nodes
+  // −1.15 dB, the header.)
   const double front = Level("turning", "straight", kFront);
   const double rear = Level("turning", "straight", kRear);
   fmt::print("front vs rear, μ = 0.7, 70 km/h: {:.2f} vs {:.2f} dB(A) | thesis: front louder\n",
