@@ -35,9 +35,9 @@
 // (mesh.meridional_refinement 2 and 3; the 210 mm tire at 45 and 69) the quick case falls from
 // 55.91 to 50.02 and 48.16 dB(A), the 1500 N case from 56.79 to 46.74 and 42.43, and the load's
 // effect goes −0.87 → +3.28 → +5.73 dB per doubling, the width's +0.11 → −0.94 → −1.13 dB per
-// 10 mm. With 41 nodes at every case (683.9 s alone, 1.67 × the 410 s of these 21, past CI's
-// 15 minutes) this study gave B = 53.9, cornering +0.72 dB, a sharper curve +0.73, front − rear
-// −1.15 and μ 0.7 − μ 0 −0.78. So every direction checked here, passed or failed, is the quick
+// 10 mm. With 41 nodes at every case (683.9 s alone, 2.03 × these 21 nodes' 336.9 s that day, past
+// CI's 15 minutes) this study gave B = 53.9, cornering +0.72 dB, a sharper curve +0.73, front −
+// rear −1.15 and μ 0.7 − μ 0 −0.78. So every direction checked here, passed or failed, is the quick
 // mesh's: the tests hold the study runner and its analyses to what the quick preset computes,
 // and print the figures beside the thesis's; they do not show the model reproducing the thesis.
 //
