@@ -316,7 +316,8 @@ TEST(StudyTrends, TheSpeedSlopeIsInTheMeasuredRange) {
   // cases, gave B = 31.9 over 30–90 km/h]. With 0.25
   // revolution settled it was 58.85 / 60.87 / 66.72, B = 29.9; with 24 divisions and 0.5
   // revolution recorded 77.1 / 83.1 / 88.3, B = 43.9, mostly the tones' leakage. With 41
-  // meridional nodes 45.28 / 50.02 / 59.36, B = 53.9, out of the range (the header).
+  // meridional nodes 45.28 / 50.02 / 59.36, B = 53.9, out of the range (the header); with 61,
+  // 32.62 / 48.16 / 57.38, B = 97.5.
   const std::array<double, 3> x = {std::log10(50.0), std::log10(70.0), std::log10(90.0)};
   const std::array<double, 3> y = {Level("speed_kmh", "50", kRear),
                                    Level("turning", "straight", kRear),
