@@ -33,13 +33,14 @@ MeshSize MeshSizeFor(const core::MeshSpec& mesh, const core::TireGeometrySpec& g
       base = {geometry.circumferential_divisions, geometry.meridional_nodes};
       break;
     case core::MeshPreset::kFine:
-      base = {2 * geometry.circumferential_divisions, 2 * (geometry.meridional_nodes - 1) + 1};
+      base = {2 * geometry.circumferential_divisions,
+              RefinedNodeCount(geometry.meridional_nodes, 2.0)};
       break;
   }
-  base.meridional_nodes = RefinedNodeCount(base.meridional_nodes, mesh.meridional_refinement);
   MeshSize size = base;
   size.meridional_nodes =
-      WidenedNodeCount(base.meridional_nodes, geometry.section_width_m, width_m);
+      WidenedNodeCount(RefinedNodeCount(base.meridional_nodes, mesh.meridional_refinement),
+                       geometry.section_width_m, width_m);
   if (mesh.circumferential_divisions)
     size.circumferential_divisions = *mesh.circumferential_divisions;
   if (mesh.meridional_nodes) size.meridional_nodes = *mesh.meridional_nodes;

@@ -157,9 +157,11 @@ TEST(FootprintValidation, WideningAtTheSameTreadRadiusKeepsThePatch) {
   }
   const contact::PatchOutline& narrow = patches[0].patch;
   const contact::PatchOutline& wide = patches[1].patch;
-  EXPECT_NEAR(RelativeError(wide.width_m, narrow.width_m), 0.0, 0.02);
-  EXPECT_NEAR(RelativeError(wide.area_m2, narrow.area_m2), 0.0, 0.05);
-  EXPECT_NEAR(RelativeError(wide.length_m, narrow.length_m), 0.0, 0.05);
+  // Reference: the 180 mm tire's own patch (Ch 7, Fig 7.1: the same tread radius); tolerances
+  // 2 % in width and 5 % in area and length (above).
+  EXPECT_NEAR(RelativeError(wide.width_m, narrow.width_m), 0.0, 0.02);    // tpn +0.2 %
+  EXPECT_NEAR(RelativeError(wide.area_m2, narrow.area_m2), 0.0, 0.05);    // tpn −1.1 %
+  EXPECT_NEAR(RelativeError(wide.length_m, narrow.length_m), 0.0, 0.05);  // tpn −3.2 %
 }
 
 }  // namespace
