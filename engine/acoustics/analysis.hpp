@@ -96,9 +96,11 @@ AnalysisResult AnalysePressure(std::span<const double> pressure_Pa, double sampl
 // past its ±3 bins and a half's level "without the tones" is then mostly the tone's leakage
 // (+17 and +24 dB over the whole record's 67.1 dB(A) at 50 km/h on the quick preset). A record
 // shorter than two segments has halves of one segment each, its first and its last: they share
-// `shared_samples`, and the change is the smaller for it: with more than half of each half shared
-// (a record under 1.5 segments), the halves say little about the record's trend. Throws as
-// AnalysePressure when the record is too short for one segment.
+// `shared_samples`, and the change is the smaller for it: a small change with much of each half
+// shared says little about the record's trend, but a large one is the record's (shared samples
+// move both halves alike: at 61 meridional nodes and 0.5 revolution settled the quick case's
+// halves, sharing 69 %, read 50.1 and 44.6 dB(A), and settled 2.0 revolutions 37.6 and 38.2).
+// Throws as AnalysePressure when the record is too short for one segment.
 struct RecordHalves {
   AnalysisResult first, second;
   std::size_t half_samples = 0;    // samples in each half
@@ -106,8 +108,6 @@ struct RecordHalves {
   [[nodiscard]] double SharedFraction() const {
     return half_samples == 0 ? 0.0 : double(shared_samples) / double(half_samples);
   }
-  // Whether the halves tell the record's trend: they share at most half their samples.
-  [[nodiscard]] bool TellsApart() const { return SharedFraction() <= 0.5; }
   // second − first, dB: of the overall weighted level without the separated tones.
   [[nodiscard]] double BroadbandChange_dB() const {
     return second.overall_broadband_weighted_dB - first.overall_broadband_weighted_dB;

@@ -85,8 +85,7 @@ nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>
       {"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
       {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
       {"shared_fraction", halves->SharedFraction()},
-      {"change_dB", nullptr}};
-  if (halves->TellsApart()) j["change_dB"] = halves->BroadbandChange_dB();
+      {"change_dB", halves->BroadbandChange_dB()}};
   return j;
 }
 
@@ -94,15 +93,23 @@ void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
                         double threshold_dB) {
   for (std::size_t p = 0; p < halves.size() && p < r.probes.size(); ++p) {
-    if (!halves[p] || !halves[p]->TellsApart() ||
-        std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB)
-      continue;
+    // Samples the halves share move both alike, so they can only shrink the change: a change
+    // past the threshold is the record's own however much the halves share (a small one with
+    // much shared says little, and is not noted).
+    if (!halves[p] || std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB) continue;
+    const std::string shared =
+        halves[p]->SharedFraction() > 0
+            ? fmt::format(
+                  " (the halves share {:.0f} % of their samples, so the record moves "
+                  "more than that)",
+                  100.0 * halves[p]->SharedFraction())
+            : "";
     fmt::print(
         "note: {}: without the tones {:.1f} dB(A) over the recording's first half, {:.1f} over "
-        "its second ({:+.1f} dB): the run has not settled, and its level depends on how long it "
-        "is recorded (more run.settle_revolutions)\n",
+        "its second ({:+.1f} dB){}: the run has not settled, and its level depends on how long "
+        "it is recorded (more run.settle_revolutions)\n",
         r.probes[p].name, halves[p]->first.overall_broadband_weighted_dB,
-        halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB());
+        halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB(), shared);
   }
 }
 

@@ -36,8 +36,8 @@ std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
 
 // summary.json's "settling" of one microphone: the level without the tones of each half, the
 // fraction of a half's samples the two share (a record under two Welch segments), and the
-// change, second − first (null when the halves share more than half their samples). null when
-// the halves could not be analysed.
+// change, second − first (the smaller the more they share: shared samples move both halves
+// alike). null when the halves could not be analysed.
 nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves);
 
 // A note for each microphone whose level without the tones moves by more than threshold_dB

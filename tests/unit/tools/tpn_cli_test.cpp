@@ -308,21 +308,25 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
   EXPECT_LE(rear["overall_dBA_500_2500Hz_without_tones"].get<double>(),
             rear["overall_dBA_500_2500Hz"].get<double>() + 1e-9);
   // The recording's halves (acoustics::AnalyseHalves, tested on analytic records): written, and
-  // their change is second − first, or null when this short recording's halves (one Welch segment
-  // each) share more than half their samples.
+  // their change is second − first, however much this short recording's halves (one Welch
+  // segment each) share.
   ASSERT_TRUE(rear.contains("settling"));
   const auto& settling = rear["settling"];
   ASSERT_TRUE(settling.is_object()) << settling.dump();
   const double shared = settling["shared_fraction"].get<double>();
   EXPECT_GE(shared, 0.0);
   EXPECT_LT(shared, 1.0);
-  if (shared <= 0.5) {
-    EXPECT_NEAR(settling["change_dB"].get<double>(),
-                settling["second_half_dBA_without_tones"].get<double>() -
-                    settling["first_half_dBA_without_tones"].get<double>(),
-                1e-9);
-  } else {
-    EXPECT_TRUE(settling["change_dB"].is_null()) << settling.dump();
+  EXPECT_NEAR(settling["change_dB"].get<double>(),
+              settling["second_half_dBA_without_tones"].get<double>() -
+                  settling["first_half_dBA_without_tones"].get<double>(),
+              1e-9);
+  // The note that the run has not settled comes with every change past 1 dB, whatever the
+  // halves share (shared samples only shrink it), and never without one.
+  for (const char* mic : {"cpx_rear", "cpx_front"}) {
+    const double change = summary["microphones"][mic]["settling"]["change_dB"].get<double>();
+    const bool noted =
+        one.out.find(std::string("note: ") + mic + ": without the tones") != std::string::npos;
+    EXPECT_EQ(noted, std::abs(change) > 1.0) << mic << ": " << change << "\n" << one.out;
   }
   // Whether the tones separated cleanly (acoustics/analysis.hpp): this 0.05-revolution recording
   // holds too few tone periods a segment, and says so.
