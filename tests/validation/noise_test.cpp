@@ -122,7 +122,8 @@ TEST(NoiseValidation, ContactMakesTheTireMuchLouderThanRollingInAir) {
   // against 33.9 dB(A), +22.0 dB, from whole records (the first halves alone: 56.0 against 26.0,
   // +30.0; the in-air record is not stationary, below). With 0.25 revolution settled: 60.9
   // against 35.6, +25.3, the air's start in both; with 24 divisions and half a revolution: 83.1
-  // against 35.9, +47.2, the tones' leakage and the tire's hopping.
+  // against 35.9, +47.2, the tones' leakage and the tire's hopping. With 2.0 revolutions settled
+  // (stop 29): 57.1 against 15.2, +41.9, the in-air level above being mostly the air's start.
   const double road = OnRoad(70, 0.7).rear_dBA;
   const double air = InAir(70).rear_dBA;
   fmt::print(
@@ -138,9 +139,11 @@ TEST(NoiseValidation, DISABLED_InAirTheLevelRisesWithSpeed) {
   // half-revolution record read 21.8 / 35.8 at 50 km/h, 26.0 / 36.5 at 70 and 47.4 / 47.9 at 90
   // (`tpn run` of the same case). The level grows by 10–14 dB within the record at 50 and
   // 70 km/h, so the rise is the growth's, not the speed's (the tire's wake reaching the rear
-  // microphone as hydrodynamic pressure is the likely cause, not shown). With the first halves
-  // alone it was 28.0 / 26.0 / 47.4, falling from 50 to 70; with 0.25 revolution settled 31.1 /
-  // 35.6 / 40.8, the air's start.
+  // microphone as hydrodynamic pressure was the guess). With the first halves alone it was 28.0 /
+  // 26.0 / 47.4, falling from 50 to 70; with 0.25 revolution settled 31.1 / 35.6 / 40.8. The
+  // growth is the air's start (stop 29): settled 2.0 revolutions (0.5 + 2.0 + 1.0) the same three
+  // read 9.0 / 15.2 / 25.8 dB(A), rising (+6.2 and +10.6 dB), but the 50 and 70 km/h records
+  // still grow (halves 4.0 / 11.4 and 9.6 / 17.5), and the three runs would cost CI ≈ 5 min.
   const double l50 = InAir(50).rear_dBA;
   const double l70 = InAir(70).rear_dBA;
   const double l90 = InAir(90).rear_dBA;

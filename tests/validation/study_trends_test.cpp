@@ -40,6 +40,10 @@
 // rear −1.15 and μ 0.7 − μ 0 −0.78. So every direction checked here, passed or failed, is the quick
 // mesh's: the tests hold the study runner and its analyses to what the quick preset computes,
 // and print the figures beside the thesis's; they do not show the model reproducing the thesis.
+// Settled 2.0 revolutions instead of 0.5 (stop 29, README "Settled longer") the quick case reads
+// 57.09 dB(A) against 55.91: the 21-node levels here are settled. The refined ones were not: 41
+// nodes 42.94 (1500 N 51.47, 210 mm 50.42), 61 nodes 37.91 (1500 N 41.03), so settled the load's
+// effect is −8.5 and −3.1 dB per doubling and the width's +2.5 dB per 10 mm at 41 nodes.
 //
 // The study runs once per build: its folder is kept under the build tree with the tpn executable's
 // size and time, and every test after the first resumes it (all cases done) in a second. The
