@@ -99,14 +99,12 @@ void PrintSettlingNotes(const fsi::AirRunResult& r,
     if (!halves[p] || std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB) continue;
     const std::string shared =
         halves[p]->SharedFraction() > 0
-            ? fmt::format(
-                  " (the halves share {:.0f} % of their samples, so the record moves "
-                  "more than that)",
-                  100.0 * halves[p]->SharedFraction())
+            ? fmt::format("; the halves share {:.0f} % of their samples, so the record moves more",
+                          100.0 * halves[p]->SharedFraction())
             : "";
     fmt::print(
         "note: {}: without the tones {:.1f} dB(A) over the recording's first half, {:.1f} over "
-        "its second ({:+.1f} dB){}: the run has not settled, and its level depends on how long "
+        "its second ({:+.1f} dB{}): the run has not settled, and its level depends on how long "
         "it is recorded (more run.settle_revolutions)\n",
         r.probes[p].name, halves[p]->first.overall_broadband_weighted_dB,
         halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB(), shared);
