@@ -81,33 +81,31 @@ std::vector<std::optional<acoustics::RecordHalves>> AnalyseAirHalves(
 
 nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>& halves) {
   if (!halves) return nullptr;
-  nlohmann::ordered_json j = {
-      {"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
-      {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
-      {"shared_fraction", halves->SharedFraction()},
-      {"change_dB", halves->BroadbandChange_dB()}};
-  return j;
+  return {{"first_half_dBA_without_tones", halves->first.overall_broadband_weighted_dB},
+          {"second_half_dBA_without_tones", halves->second.overall_broadband_weighted_dB},
+          {"shared_fraction", halves->SharedFraction()},
+          {"change_dB", halves->BroadbandChange_dB()}};
 }
 
 void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
                         double threshold_dB) {
   for (std::size_t p = 0; p < halves.size() && p < r.probes.size(); ++p) {
-    // Samples the halves share move both alike, so they can only shrink the change: a change
-    // past the threshold is the record's own however much the halves share (a small one with
-    // much shared says little, and is not noted).
+    // Shared samples only shrink the change (acoustics::RecordHalves), so a change past the
+    // threshold is the record's own however much the halves share.
     if (!halves[p] || std::abs(halves[p]->BroadbandChange_dB()) <= threshold_dB) continue;
+    const acoustics::RecordHalves& h = *halves[p];
     const std::string shared =
-        halves[p]->SharedFraction() > 0
+        h.SharedFraction() > 0
             ? fmt::format("; the halves share {:.0f} % of their samples, so the record moves more",
-                          100.0 * halves[p]->SharedFraction())
+                          100.0 * h.SharedFraction())
             : "";
     fmt::print(
         "note: {}: without the tones {:.1f} dB(A) over the recording's first half, {:.1f} over "
         "its second ({:+.1f} dB{}): the run has not settled, and its level depends on how long "
         "it is recorded (more run.settle_revolutions)\n",
-        r.probes[p].name, halves[p]->first.overall_broadband_weighted_dB,
-        halves[p]->second.overall_broadband_weighted_dB, halves[p]->BroadbandChange_dB(), shared);
+        r.probes[p].name, h.first.overall_broadband_weighted_dB,
+        h.second.overall_broadband_weighted_dB, h.BroadbandChange_dB(), shared);
   }
 }
 
