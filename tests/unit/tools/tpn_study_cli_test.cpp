@@ -99,9 +99,13 @@ TEST(TpnStudyCli, KilledAndRunAgainItRunsOnlyTheCasesLeftAndGivesTheSameTables) 
 }
 
 TEST(TpnStudyCli, KilledAtRandomMomentsAndRunAgainItGivesTheSameTables) {
-  // Issue 9: SIGKILL at four moments drawn (seed 9) over the whole study's duration, each time
-  // run again, then run to its end: the tables and the summary equal the uninterrupted study's,
-  // byte for byte, whatever the kills hit (a case's run, its result files, the tables).
+  // Issue 9: SIGKILL once the first case is done, then at three moments drawn (seed 9) over what
+  // is left of the study, each time run again, then run to its end: the tables and the summary
+  // equal the uninterrupted study's, byte for byte, whatever the kills hit (a case's run, its
+  // result files, the tables). What is left is the uninterrupted study's time times the share of
+  // its steps not yet done (the cases, and the tables as one more): a resumed study skips the
+  // done cases, so moments drawn over the whole study's time came after the resumed one had
+  // ended (2 cores beside other tests: 1 kill of 4).
   Scratch s("study_random_kill");
   s.Write("fp.toml", FootprintStudy());
   const auto start = std::chrono::steady_clock::now();
@@ -109,18 +113,30 @@ TEST(TpnStudyCli, KilledAtRandomMomentsAndRunAgainItGivesTheSameTables) {
   ASSERT_EQ(whole.status, 0) << whole.err;
   const double whole_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string command =
-      "cd '" + s.dir().string() + "' && exec '" + TPN_EXECUTABLE + "' study fp.toml --out killed";
-  int killed = 0;
-  for (const double delay_s : KillDelays(9, 4, 0.05 * whole_s, 0.9 * whole_s)) {
-    const int raw = RunAndKillAfter(command + " >/dev/null 2>&1", delay_s);
-    if (WIFSIGNALED(raw)) ++killed;
+  const fs::path killed = s.dir() / "killed";
+  const std::string command = "cd '" + s.dir().string() + "' && exec '" + TPN_EXECUTABLE +
+                              "' study fp.toml --out killed >/dev/null 2>&1";
+  const int first = RunUntilFileAppears(command, killed / "cases/c001/status.json");
+  ASSERT_TRUE(WIFSIGNALED(first)) << "the study ended before its first case was done";
+  const auto cases_done = [&] {
+    int done = 0;
+    for (const auto& c : fs::directory_iterator(killed / "cases"))
+      done += fs::exists(c.path() / "status.json") ? 1 : 0;
+    return done;
+  };
+  constexpr int kCases = 4;
+  int kills = 1;
+  for (const double fraction : KillDelays(9, 3, 0.05, 0.9)) {
+    const double delay_s = fraction * whole_s * (kCases + 1 - cases_done()) / (kCases + 1);
+    const int raw = RunAndKillAfter(command, delay_s);
     std::printf("killed after %.2f s: %s\n", delay_s, WIFSIGNALED(raw) ? "yes" : "ended first");
+    if (!WIFSIGNALED(raw)) break;  // the study is complete
+    ++kills;
   }
-  EXPECT_GE(killed, 2) << "the kills came too late to interrupt the study";
+  EXPECT_GE(kills, 2) << "no study run again was interrupted";
   const CommandResult last = Tpn("study fp.toml --out killed", s.dir());
   ASSERT_EQ(last.status, 0) << last.out << last.err;
-  EXPECT_EQ(Tables(s.dir() / "killed"), Tables(s.dir() / "whole"));
+  EXPECT_EQ(Tables(killed), Tables(s.dir() / "whole"));
 }
 
 TEST(TpnStudyCli, AFailingCaseIsRecordedWithItsMessageAndTheOthersRun) {
