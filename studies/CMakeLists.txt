@@ -18,7 +18,7 @@ tpn_add_module(NAME studies
     analysis_turning.cpp
     report.cpp
   DEPS tpn::calibrate tpn::core tpn::io
-  PRIVATE_DEPS fmt::fmt TBB::tbb tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS tpn::acoustics fmt::fmt TBB::tbb tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 if(TPN_WITH_MPI)
   target_link_libraries(tpn_studies PRIVATE MPI::MPI_CXX)
   target_compile_definitions(tpn_studies PRIVATE TPN_WITH_MPI=1)

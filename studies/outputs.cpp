@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "acoustics/analysis.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "studies/report.hpp"
@@ -71,6 +72,7 @@ StudyOutputs WriteStudyOutputs(const StudyPlan& plan, const std::vector<CaseResu
       failures.push_back({r.id, r.message});
     }
   }
+  o.unsettled = UnsettledRecords(results, acoustics::kUnsettledChange_dB);
   write("results.csv", ResultsCsv(plan, results));
   write("failures.csv", io::FormatCsv({"id", "message"}, failures));
   for (const AnalysisSpec& spec : plan.spec.analyses) {
@@ -87,6 +89,8 @@ StudyOutputs WriteStudyOutputs(const StudyPlan& plan, const std::vector<CaseResu
   info.cases_total = static_cast<int>(results.size());
   info.cases_failed = o.failed;
   info.wall_s = wall_s;
+  info.unsettled = o.unsettled;
+  info.unsettled_threshold_dB = acoustics::kUnsettledChange_dB;
   write("study_report.html", StudyReportHtml(info, results, o.analyses));
 
   nlohmann::ordered_json j;
@@ -109,6 +113,11 @@ StudyOutputs WriteStudyOutputs(const StudyPlan& plan, const std::vector<CaseResu
   j["analyses"] = std::move(list);
   j["failures"] = nlohmann::ordered_json::array();
   for (const auto& f : failures) j["failures"].push_back({{"id", f[0]}, {"message", f[1]}});
+  j["unsettled"] = {{"threshold_dB", acoustics::kUnsettledChange_dB},
+                    {"records", nlohmann::ordered_json::array()}};
+  for (const UnsettledRecord& u : o.unsettled)
+    j["unsettled"]["records"].push_back(
+        {{"id", u.id}, {"microphone", u.microphone}, {"change_dB", u.change_dB}});
   // The study's wall time is not in here: equal inputs give a byte-identical summary.
   write("study_summary.json", j.dump(2) + "\n");
   return o;

@@ -17,6 +17,9 @@ struct StudyOutputs {
   std::vector<AnalysisOutput> analyses;
   std::vector<std::string> files;  // written, relative to the study folder
   int ok = 0, failed = 0, not_run = 0;
+  // The records that had not settled (acoustics::kUnsettledChange_dB): in study_summary.json's
+  // "unsettled" and the report's note.
+  std::vector<UnsettledRecord> unsettled;
 };
 
 // Writes the study's outputs in OUT from the results of its cases. `wall_s` is the study's

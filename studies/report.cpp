@@ -134,6 +134,19 @@ void AppendHeader(const StudyReportInfo& info, Out out) {
                  "</tbody>\n</table>\n</header>\n",
                  Escape(info.analysis), Escape(info.preset), Escape(info.metric), info.cases_total,
                  info.cases_failed, info.wall_s);
+  if (info.unsettled.empty()) return;
+  fmt::format_to(out,
+                 "<div class=\"note\">\n<p>Not settled: at these microphones the level without "
+                 "the tones moved by more than {:g} dB between the first and the second half of "
+                 "the record, so the case's level depends on how long it was recorded (settle "
+                 "longer: <code>run.settle_revolutions</code>).</p>\n<p>",
+                 info.unsettled_threshold_dB);
+  for (std::size_t k = 0; k < info.unsettled.size(); ++k) {
+    const UnsettledRecord& u = info.unsettled[k];
+    fmt::format_to(out, "{}{} {} {:+.1f} dB", k == 0 ? "" : "; ", Escape(u.id),
+                   Escape(u.microphone), u.change_dB);
+  }
+  fmt::format_to(out, "</p>\n</div>\n");
 }
 
 void AppendCases(const StudyReportInfo& info, const std::vector<CaseResult>& cases, Out out) {

@@ -21,14 +21,17 @@ struct StudyReportInfo {
   int cases_total = 0;
   int cases_failed = 0;
   double wall_s = 0;  // wall-clock time of the study's run
+  // The cases' microphones whose records had not settled (UnsettledRecords, at this threshold).
+  std::vector<UnsettledRecord> unsettled;
+  double unsettled_threshold_dB = 0;
 };
 
-// The page: a header with the facts; a table of all cases (id, factor values, info.metric or
-// the failure message); a LineChart of every ok case's spectrum (log frequency axis; one series
-// per case named by its id and factor values) when any case has one; then per analysis its
-// title, printed lines, figures, notes and its CSV files as tables (Markdown files are named
-// only: they hold the same tables). All text is XML-escaped; the output depends only on the
-// arguments, so identical inputs give identical pages.
+// The page: a header with the facts (and a note naming the unsettled records); a table of all cases
+// (id, factor values, info.metric or the failure message); a LineChart of every ok case's spectrum
+// (log frequency axis; one series per case named by its id and factor values) when any case has
+// one; then per analysis its title, printed lines, figures, notes and its CSV files as tables
+// (Markdown files are named only: they hold the same tables). All text is XML-escaped; the output
+// depends only on the arguments, so identical inputs give identical pages.
 std::string StudyReportHtml(const StudyReportInfo& info, const std::vector<CaseResult>& cases,
                             const std::vector<AnalysisOutput>& analyses);
 

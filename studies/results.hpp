@@ -41,4 +41,18 @@ struct CaseResult {
   [[nodiscard]] std::optional<double> Metric(std::string_view path) const;
 };
 
+// A microphone of a case whose record had not settled: its level without the tones moved by more
+// than a threshold between the record's halves (`microphones.<name>.settling.change_dB` of
+// `tpn run`'s summary.json), so the case's level depends on how long it was recorded.
+struct UnsettledRecord {
+  std::string id;          // the case
+  std::string microphone;  // its name in the case ("cpx_rear")
+  double change_dB = 0;    // second half − first half
+};
+
+// Every microphone of every ok case whose |change_dB| exceeds threshold_dB, in case order and,
+// within a case, in the order of the microphones' names.
+std::vector<UnsettledRecord> UnsettledRecords(const std::vector<CaseResult>& results,
+                                              double threshold_dB);
+
 }  // namespace tpn::studies

@@ -116,4 +116,9 @@ struct RecordHalves {
 RecordHalves AnalyseHalves(std::span<const double> pressure_Pa, double sample_rate_Hz,
                            const AnalysisOptions& options);
 
+// A record whose halves' levels without the tones differ by more than this has not settled: its
+// level depends on how long it was recorded. The effects the studies look for are of that size
+// (Table 7.5: +1.7 dB(A) per doubling of load), so a level that moves more cannot show them.
+inline constexpr double kUnsettledChange_dB = 1.0;
+
 }  // namespace tpn::acoustics

@@ -59,6 +59,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "cli_harness.hpp"
@@ -81,6 +82,7 @@ preset = "quick"
 metrics = ["microphones.cpx_rear.overall_dBA_without_tones",
            "microphones.cpx_front.overall_dBA_without_tones",
            "microphones.cpx_rear.tones_separated",
+           "microphones.cpx_rear.settling.change_dB",
            "forces.mean_Fy_N", "forces.mean_Fz_N"]
 
 [set]
@@ -153,7 +155,8 @@ fs::path StudyDirectory() {
 }
 
 struct StudyResults {
-  nlohmann::json figures;  // figures of merit by analysis type
+  nlohmann::json figures;    // figures of merit by analysis type
+  nlohmann::json unsettled;  // study_summary.json's "unsettled"
   std::map<std::string, std::map<std::string, std::string>> cases;  // results.csv by case id
 };
 
@@ -184,6 +187,7 @@ const StudyResults& Study() {
     const auto summary = nlohmann::json::parse(ReadFile(dir / "out/study_summary.json"));
     for (const auto& a : summary["analyses"])
       s.figures[a["type"].get<std::string>()] = a["figures_of_merit"];
+    s.unsettled = summary["unsettled"];
     fmt::print("{}\n", ReadFile(dir / "out/results.csv"));
     s.cases = ReadResults(dir / "out/results.csv");
     return s;
@@ -228,6 +232,26 @@ TEST(StudyTrends, EveryCaseSeparatedItsTones) {
     EXPECT_EQ(row.at("ok"), "true") << id << ": " << row.at("message");
     EXPECT_EQ(row.at("microphones.cpx_rear.tones_separated"), "1") << id;
   }
+}
+
+TEST(StudyTrends, TheSummaryNamesEveryRecordThatHadNotSettled) {
+  if (tpn::testing::kSanitizedBuild) {
+    GTEST_SKIP() << kReadsTheSkippedStudy;
+  }
+  // study_summary.json's "unsettled" names, at CPX rear, exactly the cases whose level without
+  // the tones moved by more than its threshold (1 dB, acoustics::kUnsettledChange_dB) between
+  // the record's halves, as each case's own summary.json gives the change.
+  const double threshold_dB = Study().unsettled.at("threshold_dB").get<double>();
+  EXPECT_EQ(threshold_dB, 1.0);
+  std::set<std::string> expected, named;
+  for (const auto& [id, row] : Study().cases) {
+    const double change_dB = std::stod(row.at("microphones.cpx_rear.settling.change_dB"));
+    fmt::print("{}: CPX rear moved {:+.2f} dB between the record's halves\n", id, change_dB);
+    if (std::abs(change_dB) > threshold_dB) expected.insert(id);
+  }
+  for (const auto& u : Study().unsettled.at("records"))
+    if (u.at("microphone") == "cpx_rear") named.insert(u.at("id").get<std::string>());
+  EXPECT_EQ(named, expected);
 }
 
 TEST(StudyTrends, TheLevelDoesNotFallWithWidth) {

@@ -45,7 +45,7 @@ nlohmann::ordered_json SettlingJson(const std::optional<acoustics::RecordHalves>
 // recording's length.
 void PrintSettlingNotes(const fsi::AirRunResult& r,
                         const std::vector<std::optional<acoustics::RecordHalves>>& halves,
-                        double threshold_dB = 1.0);
+                        double threshold_dB = acoustics::kUnsettledChange_dB);
 
 // A note when the tones could not be separated cleanly (acoustics::AnalysisResult::
 // tones_separated) at some microphone: how many tone periods a segment held, how many it needs,

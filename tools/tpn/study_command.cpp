@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "acoustics/analysis.hpp"
 #include "child_process.hpp"
 #include "cli_options.hpp"
 #include "commands.hpp"
@@ -143,6 +144,16 @@ int RunStudyCommand(const StudyArgs& args) {
       (std::filesystem::absolute(out) / "study_report.html").lexically_normal().string());
   for (const studies::CaseResult& r : results)
     if (!r.ok && r.message != "not run") fmt::print("  {} failed: {}\n", r.id, r.message);
+  if (!written.unsettled.empty()) {
+    fmt::print(
+        "note: {} record{} had not settled: the level without the tones moved by more than {:g} "
+        "dB between the record's halves, so the case's level depends on how long it was "
+        "recorded (more run.settle_revolutions; study_summary.json's \"unsettled\"):\n",
+        written.unsettled.size(), written.unsettled.size() == 1 ? "" : "s",
+        acoustics::kUnsettledChange_dB);
+    for (const studies::UnsettledRecord& u : written.unsettled)
+      fmt::print("  {} {}: {:+.1f} dB\n", u.id, u.microphone, u.change_dB);
+  }
   return written.failed > 0 || written.not_run > 0 ? 1 : 0;
 }
 

@@ -1,5 +1,6 @@
 // The study report of studies/report.hpp: every case listed, text escaped, figures inlined, CSV
-// files as tables, and the same page for the same inputs.
+// files as tables, the unsettled records named, and the same page for the same inputs; and the
+// unsettled records found in the cases' settling figures (studies/results.hpp).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -77,6 +78,38 @@ TEST(StudyReport, InlinesTheFiguresAndRendersTheCsvFilesAsTables) {
   EXPECT_NE(html.find("<td>1,5</td><td>x&lt;y</td>"), std::string::npos);
   EXPECT_NE(html.find("Also written: <code>extra.md</code>"), std::string::npos);
   EXPECT_NE(html.find("L = "), std::string::npos);  // the analysis's printed lines
+}
+
+TEST(UnsettledRecords, NamesEachMicrophoneWhoseHalvesMovedPastTheThreshold) {
+  auto cases = Cases();
+  // c001: the rear microphone fell 1.6 dB, the front moved 0.4; c002: the front rose by exactly
+  // the threshold (not past it), the rear by 2.5. The failed c003 has no figures to read.
+  cases[0].metrics["microphones.cpx_rear.settling.change_dB"] = -1.6;
+  cases[0].metrics["microphones.cpx_front.settling.change_dB"] = 0.4;
+  cases[1].metrics["microphones.cpx_front.settling.change_dB"] = 1.0;
+  cases[1].metrics["microphones.cpx_rear.settling.change_dB"] = 2.5;
+  cases[1].metrics["microphones.cpx_rear.settling.first_half_dBA_without_tones"] = 60.0;
+  cases[2].metrics["microphones.cpx_rear.settling.change_dB"] = 9.0;
+  const std::vector<UnsettledRecord> u = UnsettledRecords(cases, 1.0);
+  ASSERT_EQ(u.size(), 2U);
+  EXPECT_EQ(u[0].id, "c001");
+  EXPECT_EQ(u[0].microphone, "cpx_rear");
+  EXPECT_DOUBLE_EQ(u[0].change_dB, -1.6);
+  EXPECT_EQ(u[1].id, "c002");
+  EXPECT_EQ(u[1].microphone, "cpx_rear");
+  EXPECT_DOUBLE_EQ(u[1].change_dB, 2.5);
+  EXPECT_TRUE(UnsettledRecords(cases, 3.0).empty());
+}
+
+TEST(StudyReport, NamesTheUnsettledRecordsInANote) {
+  const auto cases = Cases();
+  StudyReportInfo info = Info();
+  EXPECT_EQ(StudyReportHtml(info, cases, {}).find("Not settled"), std::string::npos);
+  info.unsettled = {{"c001", "cpx_rear", -1.63}, {"c002", "cpx_<front>", 2.5}};
+  info.unsettled_threshold_dB = 1.0;
+  const std::string html = StudyReportHtml(info, cases, {});
+  EXPECT_NE(html.find("more than 1 dB between the first and the second half"), std::string::npos);
+  EXPECT_NE(html.find("c001 cpx_rear -1.6 dB; c002 cpx_&lt;front&gt; +2.5 dB"), std::string::npos);
 }
 
 TEST(StudyReport, IsIdenticalForIdenticalInputs) {
