@@ -163,12 +163,6 @@ std::int64_t Grid::CellCount() const {
   return static_cast<std::int64_t>(Cells(0)) * Cells(1) * Cells(2);
 }
 
-std::array<std::ptrdiff_t, 3> Grid::Strides() const {
-  const std::ptrdiff_t sx = Padded(0);
-  const std::ptrdiff_t sy = Padded(1);
-  return {1, sx, sx * sy};
-}
-
 std::size_t Grid::PaddedSize() const {
   return static_cast<std::size_t>(Padded(0)) * static_cast<std::size_t>(Padded(1)) *
          static_cast<std::size_t>(Padded(2));

@@ -76,7 +76,11 @@ struct Grid {
   // Padded sizes and strides: point (i, j, k), each from −kGhost, is at
   // (i + g) + stride[1]·(j + g) + stride[2]·(k + g).
   [[nodiscard]] int Padded(int axis) const { return Cells(axis) + 2 * kGhost; }
-  [[nodiscard]] std::array<std::ptrdiff_t, 3> Strides() const;
+  // Inline: Index() is called per point in the solver's boundary and immersed-body loops.
+  [[nodiscard]] std::array<std::ptrdiff_t, 3> Strides() const {
+    const std::ptrdiff_t sx = Padded(0);
+    return {1, sx, sx * Padded(1)};
+  }
   [[nodiscard]] std::size_t PaddedSize() const;
   [[nodiscard]] std::size_t Index(int i, int j, int k) const {
     const auto s = Strides();

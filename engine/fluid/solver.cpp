@@ -369,16 +369,23 @@ void Solver::FillFace(FlowState& q, int face) const {
   const bool slip_kind =
       bc.kind == BoundaryKind::kSlip || (bc.kind == BoundaryKind::kWall && bc.wall_model);
   const int flip = slip_kind ? a : -1;  // the component that changes sign
-  // One ghost point from its source: copy, flip the normal component, or no slip.
-  const auto fill = [&](std::size_t pg, std::size_t ps, const Eigen::Vector3d* uw) {
-    rho[pg] = rho[ps];
+  // A run of `count` ghost points from their sources, both `step` apart (1 along a row, the
+  // x stride across rows): copy, flip the normal component, or no slip against the wall
+  // velocities from `uw` on, `uw_step` apart (uw null: not a no-slip wall). A ghost is never
+  // a source of the same face, so filling field by field gives what point by point gives.
+  const auto fill = [&](std::size_t pg, std::size_t ps, std::size_t count, std::size_t step,
+                        const Eigen::Vector3d* uw, std::size_t uw_step) {
+    for (std::size_t n = 0; n < count * step; n += step) rho[pg + n] = rho[ps + n];
     for (int d = 0; d < 3; ++d) {
       double* md = mom[static_cast<std::size_t>(d)];
       if (uw) {
         // No slip: u_g = 2 u_wall − u_s, so the wall value is the average of the two.
-        md[pg] = rho[pg] * (2.0 * (*uw)[d] - md[ps] / rho[ps]);
+        for (std::size_t n = 0, w = 0; n < count * step; n += step, w += uw_step)
+          md[pg + n] = rho[pg + n] * (2.0 * uw[w][d] - md[ps + n] / rho[ps + n]);
+      } else if (d == flip) {
+        for (std::size_t n = 0; n < count * step; n += step) md[pg + n] = -md[ps + n];
       } else {
-        md[pg] = d == flip ? -md[ps] : md[ps];
+        for (std::size_t n = 0; n < count * step; n += step) md[pg + n] = md[ps + n];
       }
     }
   };
@@ -394,30 +401,24 @@ void Solver::FillFace(FlowState& q, int face) const {
   };
   const auto g = [&](std::size_t m) { return static_cast<int>(ghost[m]) + kGhost; };
   const auto src = [&](std::size_t m) { return static_cast<int>(source[m]) + kGhost; };
-  // Loops run x innermost (contiguous rows); the outer lines write disjoint ghosts, in parallel.
+  const auto row = static_cast<std::size_t>(px);
+  const auto sx = static_cast<std::size_t>(grid_.Strides()[1]);
+  // Rows run x innermost (contiguous); the outer lines write disjoint ghosts, in parallel.
   if (a == 2) {  // z faces: whole rows (j, k_g) from (j, k_s); wall points (u = i, v = j)
     ParallelPlanes(0, py, [&](int jj) {
-      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
-        const std::size_t rg = at(0, jj, g(m)), rs = at(0, jj, src(m));
-        for (int ii = 0; ii < px; ++ii)
-          fill(rg + static_cast<std::size_t>(ii), rs + static_cast<std::size_t>(ii),
-               wall_at(ii, jj));
-      }
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m)
+        fill(at(0, jj, g(m)), at(0, jj, src(m)), row, 1, wall_at(0, jj), 1);
     });
   } else if (a == 1) {  // y faces: rows (j_g, k) from (j_s, k); wall points (u = k, v = i)
     ParallelPlanes(0, pz, [&](int kk) {
-      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m) {
-        const std::size_t rg = at(0, g(m), kk), rs = at(0, src(m), kk);
-        for (int ii = 0; ii < px; ++ii)
-          fill(rg + static_cast<std::size_t>(ii), rs + static_cast<std::size_t>(ii),
-               wall_at(kk, ii));
-      }
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m)
+        fill(at(0, g(m), kk), at(0, src(m), kk), row, 1, wall_at(kk, 0), n1);
     });
-  } else {  // x faces: the ghost cells of each row; wall points (u = j, v = k)
+  } else {  // x faces: column i_g of rows (j, k) from column i_s; wall points (u = j, v = k)
     ParallelPlanes(0, pz, [&](int kk) {
-      for (int jj = 0; jj < py; ++jj)
-        for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m)
-          fill(at(g(m), jj, kk), at(src(m), jj, kk), wall_at(jj, kk));
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kGhost); ++m)
+        fill(at(g(m), 0, kk), at(src(m), 0, kk), static_cast<std::size_t>(py), sx, wall_at(0, kk),
+             1);
     });
   }
 }
