@@ -22,13 +22,14 @@
 //   record 60.87; with 0.5 they read 55.99 and 55.83. Every figure of stop 23 (width +0.35 dB
 //   per 10 mm, load +2.54 dB per doubling, a sharper curve +0.17 dB) was that start's.
 // Settled, a level from one recorded revolution still scatters: the eight cases' two halves
-// (which share 69 % of their samples) differ by 0.2 to 1.9 dB. A difference under ≈ 2 dB is a
-// direction, not a resolved effect. Since stop 27 the whole record's level is the mean of both
-// halves (Welch's two segments spread over the record); before, it was the first half's alone
-// (one segment, the record's first 76 %), and the figures in brackets below are those. In the quick
-// band (up to 1000 Hz) the level without the tones comes mostly from the 630–1000 Hz bands around
-// the one element-passing tone (≈ 740 Hz, 40 dB over them): what is left beside a tone the mesh
-// makes, not the tire's broadband.
+// (which share 69 % of their samples) differ by 0.2 to 1.9 dB, and study_summary.json's
+// "unsettled" names four of them at CPX rear, past 1 dB: 210 mm +1.86, 1500 N −1.24, left at 65 m
+// −1.63 and at 120 m −1.47 dB. A difference under ≈ 2 dB is a direction, not a resolved effect.
+// Since stop 27 the whole record's level is the mean of both halves (Welch's two segments spread
+// over the record); before, it was the first half's alone (one segment, the record's first 76 %),
+// and the figures in brackets below are those. In the quick band (up to 1000 Hz) the level without
+// the tones comes mostly from the 630–1000 Hz bands around the one element-passing tone (≈ 740 Hz,
+// 40 dB over them): what is left beside a tone the mesh makes, not the tire's broadband.
 //
 // Nor are these levels converged in the tire's meridional mesh (README, "Nor is the level
 // converged"): with the quick preset's 21 meridional nodes refined to 41 and 61

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "acoustics/analysis.hpp"
 #include "io/atomic_file.hpp"
 #include "io/xml.hpp"
 #include "report_figures.hpp"
@@ -73,6 +74,32 @@ std::string Dba(double level) {
   return std::isfinite(level) ? fmt::format("{:.1f}", level) : "–";
 }
 
+// The level without the tones over each half of the recording, and a note naming the
+// microphones where it moved by more than acoustics::kUnsettledChange_dB (tpn run's note).
+void AppendSettling(const RunOutputs& r, const std::string& band, Out out) {
+  std::string halves, unsettled;
+  for (const auto& mic : r.microphones) {
+    if (!std::isfinite(mic.first_half_dBA) || !std::isfinite(mic.second_half_dBA)) continue;
+    const double change_dB = mic.second_half_dBA - mic.first_half_dBA;
+    fmt::format_to(std::back_inserter(halves), "{}{} {} / {} dB(A) ({:+.1f} dB)",
+                   halves.empty() ? "" : "; ", Escape(mic.name), Dba(mic.first_half_dBA),
+                   Dba(mic.second_half_dBA), change_dB);
+    if (std::abs(change_dB) > acoustics::kUnsettledChange_dB)
+      fmt::format_to(std::back_inserter(unsettled), "{}{}", unsettled.empty() ? "" : ", ",
+                     Escape(mic.name));
+  }
+  if (halves.empty()) return;
+  fmt::format_to(out,
+                 "<p>Without the tones, {}, over the recording's first and second half: {}.</p>\n",
+                 Escape(band), halves);
+  if (!unsettled.empty())
+    fmt::format_to(out,
+                   "<p class=\"note\">Not settled: at {} the level moved by more than {:g} dB "
+                   "between the halves, so it depends on how long the run was recorded (settle "
+                   "longer: <code>run.settle_revolutions</code>).</p>\n",
+                   unsettled, acoustics::kUnsettledChange_dB);
+}
+
 void AppendHeader(const RunOutputs& r, Out out) {
   const std::string name = Find(r.summary, "case.name")->get<std::string>();
   const Json* file = Find(r.summary, "case.file");
@@ -120,6 +147,7 @@ void AppendLevels(const RunOutputs& r, Out out) {
                    Dba(report::SumOfBands_dBA(r.spectra, s, true)));
   }
   fmt::format_to(out, "</tbody>\n</table>\n{}", partial);
+  AppendSettling(r, band, out);
   const Json* tone = Find(r.summary, "element_passing_Hz");
   fmt::format_to(
       out,

@@ -5,8 +5,9 @@
 //
 // Contents, top to bottom: the case and the tpn versions (of the run and of the report); the
 // levels at each microphone (overall dB(A) over the case's band and over 500–2500 Hz, the band
-// the thesis reports, and without the bands marked as element-passing artefacts); the inputs
-// echoed from summary.json; the run statistics (air grid and steps, structure step, regrids,
+// the thesis reports, and without the bands marked as element-passing artefacts; without the
+// tones over each half of the recording, and a note where they differ by more than 1 dB); the
+// inputs echoed from summary.json; the run statistics (air grid and steps, structure step, regrids,
 // timings, mean forces, footprint); then the figures, each a <figure id=…> with a caption:
 //   spectra   A-weighted one-third-octave spectra per microphone, artefact bands shaded
 //   spl-map   the SPL map with the tire's outline and the microphones (spl_map.csv; without it

@@ -78,6 +78,12 @@ std::vector<MicrophoneLevels> Microphones(const fs::path& file,
     if (mic.contains("overall_dBA_500_2500Hz_without_tones"))
       m.overall_500_2500Hz_without_tones_dBA =
           RequireNumber(file, summary, key + ".overall_dBA_500_2500Hz_without_tones");
+    if (mic.contains("settling") && !mic["settling"].is_null()) {  // null: halves too short
+      m.first_half_dBA =
+          RequireNumber(file, summary, key + ".settling.first_half_dBA_without_tones");
+      m.second_half_dBA =
+          RequireNumber(file, summary, key + ".settling.second_half_dBA_without_tones");
+    }
     const auto& p = Require(file, summary, key + ".position_mm", nlohmann::json::value_t::array);
     if (p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
       Reject(file, key + ".position_mm", "is not three numbers", "[x, y, z] in mm");

@@ -21,6 +21,11 @@ struct MicrophoneLevels {
   // The same without the element-passing tones (NaN in a summary from before tpn had them).
   double overall_500_2500Hz_without_tones_dBA = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 3> position_mm{};  // axle frame: x forward, y lateral, z above the road
+  // The level without the tones over the case's band, over the recording's first and second
+  // half (summary.json's "settling"; NaN when the run has none): a run that had not settled
+  // moves between them.
+  double first_half_dBA = std::numeric_limits<double>::quiet_NaN();
+  double second_half_dBA = std::numeric_limits<double>::quiet_NaN();
 };
 
 // spectra.csv: the A-weighted one-third-octave levels of every microphone on one band list.

@@ -321,12 +321,21 @@ TEST(TpnCli, RunWritesTheCoupledOutputsAndMarksTheElementPassingTone) {
                   settling["first_half_dBA_without_tones"].get<double>(),
               1e-9);
   // The note that the run has not settled comes with every change past 1 dB, whatever the
-  // halves share (shared samples only shrink it), and never without one.
+  // halves share (shared samples only shrink it), and never without one; report.html gives
+  // both halves' levels and names the same microphones in its own note.
+  const std::string page = ReadFile(s.dir() / "one/report.html");
+  EXPECT_NE(page.find("over the recording's first and second half: cpx_rear "), std::string::npos);
+  const std::size_t page_note = page.find("Not settled: at ");
   for (const char* mic : {"cpx_rear", "cpx_front"}) {
     const double change = summary["microphones"][mic]["settling"]["change_dB"].get<double>();
     const bool noted =
         one.out.find(std::string("note: ") + mic + ": without the tones") != std::string::npos;
     EXPECT_EQ(noted, std::abs(change) > 1.0) << mic << ": " << change << "\n" << one.out;
+    const bool on_page =
+        page_note != std::string::npos &&
+        page.substr(page_note, page.find("</p>", page_note) - page_note).find(mic) !=
+            std::string::npos;
+    EXPECT_EQ(on_page, noted) << mic;
   }
   // Whether the tones separated cleanly (acoustics/analysis.hpp): this 0.05-revolution recording
   // holds too few tone periods a segment, and says so.
