@@ -77,7 +77,8 @@ std::string Dba(double level) {
 // The level without the tones over each half of the recording, and a note naming the
 // microphones where it moved by more than acoustics::kUnsettledChange_dB (tpn run's note).
 void AppendSettling(const RunOutputs& r, const std::string& band, Out out) {
-  std::string halves, unsettled;
+  std::string halves;
+  std::string unsettled;
   for (const auto& mic : r.microphones) {
     if (!std::isfinite(mic.first_half_dBA) || !std::isfinite(mic.second_half_dBA)) continue;
     const double change_dB = mic.second_half_dBA - mic.first_half_dBA;
