@@ -1,8 +1,9 @@
 // The trends of thesis Ch 5–7 from one `tpn study` on the quick preset (CI): at 70 km/h and 3000 N
-// (the quick case), the tire at 180 and 210 mm, at 1500 N, cornering left at radii 65 and 120 m
-// (at the 3.5° slip angle of §6.4, towards the turning centre: data/README.md), at 50 and
-// 90 km/h, and without friction; 0.5 revolution of the structure alone, 0.5 settled with the air,
-// 1.0 recorded (≈ 50 s a case, ≈ 7 min in all on 2 cores). Levels are CPX rear
+// (the quick case), the tire at 180 and 210 mm, cornering left at radii 65 and 120 m (at the 3.5°
+// slip angle of §6.4, towards the turning centre: data/README.md), at 50 and 90 km/h; and, only
+// when the disabled tests are asked for, at 1500 N and without friction. 0.5 revolution of the
+// structure alone, 0.5 settled with the air, 1.0 recorded (≈ 2 min a case beside the rest of the
+// tests on 2 cores; 6 cases in CI). Levels are CPX rear
 // (and front) without the element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks
 // a direction the thesis and the measurements report, printing tpn's figure beside theirs; where
 // tpn goes the other way the test is disabled with the figures in its comment.
@@ -21,15 +22,16 @@
 //   still in the record: the straight case's halves read 60.87 and 55.93 dB(A), and the whole
 //   record 60.87; with 0.5 they read 55.99 and 55.83. Every figure of stop 23 (width +0.35 dB
 //   per 10 mm, load +2.54 dB per doubling, a sharper curve +0.17 dB) was that start's.
-// Settled, a level from one recorded revolution still scatters: the eight cases' two halves
-// (which share 69 % of their samples) differ by 0.2 to 1.9 dB, and study_summary.json's
-// "unsettled" names four of them at CPX rear, past 1 dB: 210 mm +1.86, 1500 N −1.24, left at 65 m
-// −1.63 and at 120 m −1.47 dB. A difference under ≈ 2 dB is a direction, not a resolved effect.
-// Since stop 27 the whole record's level is the mean of both halves (Welch's two segments spread
-// over the record); before, it was the first half's alone (one segment, the record's first 76 %),
-// and the figures in brackets below are those. In the quick band (up to 1000 Hz) the level without
-// the tones comes mostly from the 630–1000 Hz bands around the one element-passing tone (≈ 740 Hz,
-// 40 dB over them): what is left beside a tone the mesh makes, not the tire's broadband.
+// Settled, a level from one recorded revolution still scatters: the two halves of the eight cases
+// (with the disabled tests' two; the halves share 69 % of their samples) differ by 0.2 to 1.9 dB,
+// and study_summary.json's "unsettled" names four of them at CPX rear, past 1 dB: 210 mm +1.86,
+// 1500 N −1.24, left at 65 m −1.63 and at 120 m −1.47 dB. A difference under ≈ 2 dB is a direction,
+// not a resolved effect. Since stop 27 the whole record's level is the mean of both halves (Welch's
+// two segments spread over the record); before, it was the first half's alone (one segment, the
+// record's first 76 %), and the figures in brackets below are those. In the quick band (up to 1000
+// Hz) the level without the tones comes mostly from the 630–1000 Hz bands around the one
+// element-passing tone (≈ 740 Hz, 40 dB over them): what is left beside a tone the mesh makes, not
+// the tire's broadband.
 //
 // Nor are these levels converged in the tire's meridional mesh (README, "Nor is the level
 // converged"): with the quick preset's 21 meridional nodes refined to 41 and 61
@@ -99,11 +101,6 @@ metrics = ["microphones.cpx_rear.overall_dBA_without_tones",
 key = "tire.width_mm"
 values = [180.0, 210.0]
 
-[[designs]]  # a halved load (Table 7.2)
-[[designs.factors]]
-key = "operating.load_N"
-values = [1500.0, 3000.0]
-
 [[designs]]  # straight rolling (§6.5)
 [[designs.factors]]
 key = "operating.turning"
@@ -125,20 +122,36 @@ values = [-3.5]
 key = "operating.speed_kmh"
 values = [50.0, 90.0]
 
+[[analyses]]
+type = "width"
+[[analyses]]
+type = "cornering"
+[[analyses]]
+type = "radius"
+)";
+
+// The cases that only the disabled tests read (the load and friction trends, which tpn gets the
+// wrong way): run only when the disabled tests are asked for (--gtest_also_run_disabled_tests),
+// so that CI does not spend ≈ 2 minutes on figures it does not check. They meet the quick case
+// as the designs above do.
+const char* kStudyForTheDisabledTests = R"(
+[[designs]]  # a halved load (Table 7.2)
+[[designs.factors]]
+key = "operating.load_N"
+values = [1500.0, 3000.0]
+
 [[designs]]  # no friction (§5.4): the quick case is μ = 0.7
 [[designs.factors]]
 key = "operating.friction"
 values = [0.0]
 
 [[analyses]]
-type = "width"
-[[analyses]]
 type = "load_doubling"
-[[analyses]]
-type = "cornering"
-[[analyses]]
-type = "radius"
 )";
+
+bool DisabledTestsAsked() {
+  return GTEST_FLAG_GET(also_run_disabled_tests);
+}
 
 // The study's folder, kept for the build's tpn: emptied when the executable changes.
 fs::path StudyDirectory() {
@@ -172,13 +185,14 @@ std::map<std::string, std::map<std::string, std::string>> ReadResults(const fs::
 
 // Why the tests that read Study() skip themselves under the sanitizers (support/sanitizers.hpp).
 constexpr const char* kReadsTheSkippedStudy =
-    "reads the 450 s study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
+    "reads the study of EveryCaseSeparatedItsTones, skipped under the sanitizers";
 
 // The study, run (or resumed) once per process for all the tests.
 const StudyResults& Study() {
   static const StudyResults results = [] {
     const fs::path dir = StudyDirectory();
     std::string study = kStudy;
+    if (DisabledTestsAsked()) study += kStudyForTheDisabledTests;
     study.replace(study.find("{}"), 2, Source("data/cases/quick_70kmh.toml"));
     std::ofstream(dir / "trends.toml") << study;
     const CommandResult r = Tpn("study trends.toml --out out", dir);
@@ -223,12 +237,12 @@ const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
 TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP()
-        << "its study of 8 coupled runs takes 450 s in Release; TpnStudyCli.* and "
+        << "its study of 6 coupled runs takes ≈ 12 min in Release; TpnStudyCli.* and "
            "CoupledRun.TwoWayStops* run the study runner and the coupled run under the sanitizers";
   }
   // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
   // case, so no level below carries their leakage.
-  ASSERT_EQ(Study().cases.size(), 8U);
+  ASSERT_EQ(Study().cases.size(), DisabledTestsAsked() ? 8U : 6U);
   for (const auto& [id, row] : Study().cases) {
     EXPECT_EQ(row.at("ok"), "true") << id << ": " << row.at("message");
     EXPECT_EQ(row.at("microphones.cpx_rear.tones_separated"), "1") << id;

@@ -47,7 +47,7 @@ TEST(AirRun, ARegridThatCannotReachItsTargetStopsTheRunUnlessAskedToGoOn) {
   c.mesh.air_h_min_m = 0.060;
   AirRunOptions o;
   o.on_road = false;
-  o.settle_revolutions = 0.3;
+  o.settle_revolutions = 0.23;  // the first regrid (0.125) is before 0.23 − 0.1: no second one
   o.revolutions = 0.01;
   o.progress_interval_s = 1e9;
   try {

@@ -136,6 +136,7 @@ TEST(CoupledRun, TwoWayStopsWhenAStepDoesNotConvergeUnlessAskedToGoOn) {
   core::Case c = core::LoadCase(std::string(TPN_SOURCE_DIR) + "/data/cases/quick_70kmh.toml");
   CoupledRunOptions o = CoupledRunOptionsFromCase(c);
   o.mode = CouplingMode::kTwoWay;
+  o.structure_settle_revolutions = 0.05;  // a little of the structure alone, then the air
   o.settle_revolutions = 0.0;
   o.revolutions = 0.01;
   o.progress_interval_s = 1e9;
