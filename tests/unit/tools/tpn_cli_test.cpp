@@ -1218,10 +1218,11 @@ namespace {
 
 std::string FrictionArgs(const std::string& out) {
   // Out of reach (150 dB(A)): the search runs its two evaluations (0.7, then 0.8: a level too
-  // quiet is looked for at higher friction first) and ends
-  // without a match. 0.25 revolution settled with the air and 0.5 recorded: ≈ 20 s a run.
+  // quiet is looked for at higher friction first) and ends without a match. 0.1 revolution
+  // settled with the air (before its first regrid, at 1/8) and 0.5 recorded: ≈ 7 s a run, against
+  // 20 s settled 0.25 with the regrid.
   return "calibrate friction --case '" + Source("data/cases/quick_70kmh.toml") +
-         "' --measured-dBA 150 --starts 0.7 --max-evaluations 2 --settle-revolutions 0.25 "
+         "' --measured-dBA 150 --starts 0.7 --max-evaluations 2 --settle-revolutions 0.1 "
          "--revolutions 0.5 --threads 2 --out '" +
          out + "'";
 }
@@ -1256,7 +1257,7 @@ TEST(TpnCli, CalibrateFrictionKilledAfterARunResumesWithoutRepeatingItAndReports
   EXPECT_EQ(j["runs"].get<int>(), 1);  // the other was the killed process's
   ASSERT_EQ(j["starts"].size(), 1U);
   EXPECT_EQ(j["starts"][0]["stop"].get<std::string>(), "2 evaluations, the limit");
-  // The level is the quick case's CPX rear level without the tones: ≈ 86 dB(A) (86.4 at 0.7).
+  // The level is the quick case's CPX rear level without the tones: ≈ 83 dB(A) (83.45 at 0.7).
   const double level = j["level_dBA"].get<double>();
   EXPECT_GT(level, 70.0);
   EXPECT_LT(level, 100.0);
