@@ -258,7 +258,8 @@ TEST(StudyTrends, TheSummaryNamesEveryRecordThatHadNotSettled) {
   // the record's halves, as each case's own summary.json gives the change.
   const double threshold_dB = Study().unsettled.at("threshold_dB").get<double>();
   EXPECT_EQ(threshold_dB, 1.0);
-  std::set<std::string> expected, named;
+  std::set<std::string> expected;
+  std::set<std::string> named;
   for (const auto& [id, row] : Study().cases) {
     const double change_dB = std::stod(row.at("microphones.cpx_rear.settling.change_dB"));
     fmt::print("{}: CPX rear moved {:+.2f} dB between the record's halves\n", id, change_dB);

@@ -88,7 +88,8 @@ TEST(CoupledRun, StructureRollsAloneBeforeTheAirStartsAndOneWayItIsTheSameStruct
   // The air ran 0.15 revolution (within a structure step) instead of 0.4, and recorded from
   // 0.1 revolution of its own time.
   const double revolution_s = a.air.revolution_s;
-  const double air_a_s = a.air.steps * a.air.mean_step_s, air_b_s = b.air.steps * b.air.mean_step_s;
+  const double air_a_s = a.air.steps * a.air.mean_step_s;
+  const double air_b_s = b.air.steps * b.air.mean_step_s;
   EXPECT_NEAR(air_a_s, 0.15 * revolution_s, 2 * a.rolling.time_step_s);
   EXPECT_NEAR(air_b_s, 0.40 * revolution_s, 2 * b.rolling.time_step_s);
   ASSERT_FALSE(a.air.recorder->Times().empty());
