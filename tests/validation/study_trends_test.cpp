@@ -2,8 +2,8 @@
 // (the quick case), the tire at 180 and 210 mm, cornering left at radii 65 and 120 m (at the 3.5°
 // slip angle of §6.4, towards the turning centre: data/README.md), at 50 and 90 km/h; and, only
 // when the disabled tests are asked for, at 1500 N and without friction. 0.5 revolution of the
-// structure alone, 0.5 settled with the air, 1.0 recorded (≈ 2 min a case beside the rest of the
-// tests on 2 cores; 6 cases in CI). Levels are CPX rear
+// structure alone, 0.5 settled with the air, 1.0 recorded (6 cases in CI: 345 s alone on 2 cores,
+// 917 s beside the rest of the suite). Levels are CPX rear
 // (and front) without the element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks
 // a direction the thesis and the measurements report, printing tpn's figure beside theirs; where
 // tpn goes the other way the test is disabled with the figures in its comment.
@@ -237,7 +237,7 @@ const std::string kFront = "microphones.cpx_front.overall_dBA_without_tones";
 TEST(StudyTrends, EveryCaseSeparatedItsTones) {
   if (tpn::testing::kSanitizedBuild) {
     GTEST_SKIP()
-        << "its study of 6 coupled runs takes ≈ 12 min in Release; TpnStudyCli.* and "
+        << "its study of 6 coupled runs takes 345 s alone in Release; TpnStudyCli.* and "
            "CoupledRun.TwoWayStops* run the study runner and the coupled run under the sanitizers";
   }
   // The recording is long enough for the tones' separation (acoustics/analysis.hpp) in every
