@@ -64,6 +64,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "cli_harness.hpp"
 #include "io/csv_table.hpp"
@@ -131,9 +132,9 @@ type = "radius"
 )";
 
 // The cases that only the disabled tests read (the load and friction trends, which tpn gets the
-// wrong way): run only when the disabled tests are asked for (--gtest_also_run_disabled_tests),
-// so that CI does not spend ≈ 2 minutes on figures it does not check. They meet the quick case
-// as the designs above do.
+// wrong way): run only when a disabled test is among those this process runs
+// (--gtest_also_run_disabled_tests, and a filter that takes one in), so that CI does not spend
+// ≈ 2 minutes on figures it does not check. They meet the quick case as the designs above do.
 const char* kStudyForTheDisabledTests = R"(
 [[designs]]  # a halved load (Table 7.2)
 [[designs.factors]]
@@ -149,8 +150,19 @@ values = [0.0]
 type = "load_doubling"
 )";
 
+// Whether this process runs a disabled test. The flag alone does not say: ctest passes
+// --gtest_also_run_disabled_tests with every test's filter (gtest_discover_tests), so the flag
+// was set for the enabled tests too and CI ran all 8 cases (stop 31).
 bool DisabledTestsAsked() {
-  return GTEST_FLAG_GET(also_run_disabled_tests);
+  const ::testing::UnitTest& unit = *::testing::UnitTest::GetInstance();
+  for (int i = 0; i < unit.total_test_suite_count(); ++i) {
+    const ::testing::TestSuite& suite = *unit.GetTestSuite(i);
+    for (int j = 0; j < suite.total_test_count(); ++j) {
+      const ::testing::TestInfo& test = *suite.GetTestInfo(j);
+      if (test.should_run() && std::string_view(test.name()).starts_with("DISABLED_")) return true;
+    }
+  }
+  return false;
 }
 
 // The study's folder, kept for the build's tpn: emptied when the executable changes.
