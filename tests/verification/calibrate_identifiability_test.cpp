@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "calibrate/footprint_objective.hpp"
@@ -74,6 +76,18 @@ TEST(CalibrationIdentifiability, FootprintsOfKnownConstantsGiveBackTheConstantsT
       RefineIpopt(objective, std::vector<double>(parameters.size(), 1.0), refine);
   fmt::print("{}; {} evaluations; worst error {:.3g} %\n", r.stop_reason, objective.evaluations(),
              100.0 * r.best.Worst());
+  // How the fit got there: the footprints' worst error and the determined constants' worst error.
+  for (const RefineIteration& it : r.history) {
+    double determined_error = 0.0;
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      if (share[i] >= 0.5)
+        determined_error = std::max(determined_error, std::abs(it.x[i] - truth[i]) / truth[i]);
+    }
+    fmt::print(
+        "  iteration {:2d}: {:4d} evaluations, worst footprint error {:.3g} %, "
+        "determined constants within {:.2f} %\n",
+        it.iteration, it.evaluations, 100.0 * it.worst, 100.0 * determined_error);
+  }
   fmt::print("  {:<30} {:>10} {:>10} {:>9} {:>8}\n", "constant", "truth", "recovered", "error",
              "share");
   int determined = 0;
