@@ -3,10 +3,10 @@
 // slip angle of §6.4, towards the turning centre: data/README.md), at 50 and 90 km/h; and, only
 // when the disabled tests are asked for, at 1500 N and without friction. 0.5 revolution of the
 // structure alone, 0.5 settled with the air, 1.0 recorded (6 cases in CI: 345 s alone on 2 cores,
-// 917 s beside the rest of the suite). Levels are CPX rear
-// (and front) without the element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks
-// a direction the thesis and the measurements report, printing tpn's figure beside theirs; where
-// tpn goes the other way the test is disabled with the figures in its comment.
+// 645 s beside the rest of the suite, stop 32). Levels are CPX rear (and front) without the
+// element-passing tones of the mesh (DESIGN.md §5 (e)). Each test checks a direction the thesis
+// and the measurements report, printing tpn's figure beside theirs; where tpn goes the other way
+// the test is disabled with the figures in its comment.
 //
 // Three choices make these levels mean something, each measured (README, "What the quick levels
 // were"):
