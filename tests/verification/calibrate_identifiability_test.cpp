@@ -76,12 +76,18 @@ TEST(CalibrationIdentifiability, FootprintsOfKnownConstantsGiveBackTheConstantsT
       RefineIpopt(objective, std::vector<double>(parameters.size(), 1.0), refine);
   fmt::print("{}; {} evaluations; worst error {:.3g} %\n", r.stop_reason, objective.evaluations(),
              100.0 * r.best.Worst());
+  // A constant is determined by the footprints when half its variation lies in the Jacobian's
+  // resolved directions (share, above).
+  const auto determined = [&](std::size_t i) { return share[i] >= 0.5; };
+  const auto relative_error = [&](const std::vector<double>& x, std::size_t i) {
+    return (x[i] - truth[i]) / truth[i];
+  };
   // How the fit got there: the footprints' worst error and the determined constants' worst error.
   for (const RefineIteration& it : r.history) {
     double determined_error = 0.0;
     for (std::size_t i = 0; i < parameters.size(); ++i) {
-      if (share[i] >= 0.5)
-        determined_error = std::max(determined_error, std::abs(it.x[i] - truth[i]) / truth[i]);
+      if (determined(i))
+        determined_error = std::max(determined_error, std::abs(relative_error(it.x, i)));
     }
     fmt::print(
         "  iteration {:2d}: {:4d} evaluations, worst footprint error {:.3g} %, "
@@ -90,19 +96,19 @@ TEST(CalibrationIdentifiability, FootprintsOfKnownConstantsGiveBackTheConstantsT
   }
   fmt::print("  {:<30} {:>10} {:>10} {:>9} {:>8}\n", "constant", "truth", "recovered", "error",
              "share");
-  int determined = 0;
+  int determined_count = 0;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    const double error = (r.best.x[i] - truth[i]) / truth[i];
+    const double error = relative_error(r.best.x, i);
     fmt::print("  {:<30} {:10.4g} {:10.4g} {:+8.2f} % {:8.3f}\n", parameters[i].Name(),
                parameters[i].FileValue(truth[i]), parameters[i].FileValue(r.best.x[i]),
                100.0 * error, share[i]);
-    if (share[i] >= 0.5) {
-      ++determined;
+    if (determined(i)) {
+      ++determined_count;
       // Issue 7: recovered within 5 % for the constants the footprints determine.
       EXPECT_LE(std::abs(error), 0.05) << parameters[i].Name();
     }
   }
-  EXPECT_GE(determined, 2);  // measured here: the tread's E_circumferential and G
+  EXPECT_GE(determined_count, 2);  // measured here: the tread's E_circumferential and G
   // The fit reproduces its own footprints to 0.1 % (length, width, √area), from errors of
   // several per cent at Table 3.1.
   EXPECT_GT(objective.Evaluate(std::vector<double>(parameters.size(), 1.0)).Worst(), 0.03);
